@@ -1,0 +1,1 @@
+# core/model: sources are added to rvp_core with target_sources(rvp_core PRIVATE ...).

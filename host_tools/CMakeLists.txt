@@ -1,0 +1,1 @@
+# host_tools/: the rvplayer CLI and its libraries (host only; may use anything below it).

@@ -1,0 +1,1 @@
+# platform/stm32: Cortex-M4F bare-metal start-up, linker scripts, semihosting, firmware images.

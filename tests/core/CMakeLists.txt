@@ -1,0 +1,5 @@
+add_subdirectory(math)
+add_subdirectory(proto)
+add_subdirectory(model)
+add_subdirectory(control)
+add_subdirectory(logger)
