@@ -1,2 +1,68 @@
-# Cross-target proofs. On the host these run the M4 and A7 sub-build artefacts
-# (RVP_M4_BINARY_DIR / RVP_A7_BINARY_DIR) and compare them with the x86-64 build.
+# Cross-target proofs. Every program added here is built three times (host, cortex-a7 sub-build,
+# cortex-m4 sub-build, see cmake/rvp_cross.cmake); on the host a ctest runs all three and compares
+# their output bit for bit (compare_outputs.sh).
+
+# rvp_add_cross_program(<name> SOURCES ... [LIBS ...] [DEFINITIONS ...] [OPTIONS ...])
+# Builds <name> for the current target: an executable on host/A7, a semihosting ELF on M4.
+function(rvp_add_cross_program name)
+  cmake_parse_arguments(P "" "" "SOURCES;LIBS;DEFINITIONS;OPTIONS" ${ARGN})
+  if(RVP_TARGET STREQUAL "cortex-m4")
+    rvp_add_m4_program(${name} SOURCES ${P_SOURCES} LIBS ${P_LIBS})
+  else()
+    add_executable(${name} ${P_SOURCES})
+    target_link_libraries(${name} PRIVATE ${P_LIBS} rvp_core rvp_platform_linux)
+  endif()
+  target_link_libraries(${name} PRIVATE rvp_warnings)
+  if(P_DEFINITIONS)
+    target_compile_definitions(${name} PRIVATE ${P_DEFINITIONS})
+  endif()
+  if(P_OPTIONS)
+    target_compile_options(${name} PRIVATE ${P_OPTIONS})
+  endif()
+  # Each target also runs its own copy standalone (A7/M4 through CMAKE_CROSSCOMPILING_EMULATOR).
+  add_test(NAME ${name}_runs COMMAND ${name})
+endfunction()
+
+# rvp_add_cross_compare(NAME <test> PROGRAM <program> [EXPECT_DIFFER] [ARGS ...])
+# Host only: a ctest that runs <program> on all three targets and compares stdout.
+function(rvp_add_cross_compare)
+  cmake_parse_arguments(C "EXPECT_DIFFER" "NAME;PROGRAM" "ARGS" ${ARGN})
+  if(NOT RVP_IS_HOST OR NOT RVP_CROSS_TARGETS)
+    return()
+  endif()
+  file(RELATIVE_PATH _rel ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set(_flag "")
+  if(C_EXPECT_DIFFER)
+    set(_flag --expect-differ)
+  endif()
+  add_test(NAME ${C_NAME}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.sh ${_flag}
+      $<TARGET_FILE:${C_PROGRAM}>
+      ${RVP_A7_BINARY_DIR}/${_rel}/${C_PROGRAM}
+      ${RVP_M4_BINARY_DIR}/${_rel}/${C_PROGRAM}.elf
+      ${C_ARGS})
+  set_tests_properties(${C_NAME} PROPERTIES LABELS cross)
+endfunction()
+
+# The M4 start-up itself: .data/.bss/constructors/FPU/exit code, checked on the M4 only.
+if(RVP_TARGET STREQUAL "cortex-m4")
+  rvp_add_m4_program(m4_startup_check SOURCES m4_startup_check.cpp)
+  add_test(NAME m4_startup_check COMMAND m4_startup_check)
+  # Exit codes reach the host: a program returning 3 must make the test runner see 3.
+  rvp_add_m4_program(m4_exit_code_check SOURCES m4_exit_code_check.cpp)
+  add_test(NAME m4_exit_code_check COMMAND m4_exit_code_check)
+  set_tests_properties(m4_exit_code_check PROPERTIES WILL_FAIL ON)
+  # The STM32F427 link (flash at 0x08000000) booted on QEMU's STM32F405 machine: proves the
+  # Pixhawk-class linker script and vector placement, not only the QEMU-board one.
+  rvp_add_m4_program(m4_startup_check_stm32f427 SOURCES m4_startup_check.cpp BOARD stm32f427)
+  add_test(NAME m4_startup_check_stm32f427 COMMAND m4_startup_check_stm32f427)
+  set_tests_properties(m4_startup_check_stm32f427 PROPERTIES ENVIRONMENT RVP_M4_MACHINE=netduinoplus2)
+endif()
+
+# Host: run each sub-build's own test suite (A7 GoogleTests under qemu-arm, M4 images under
+# qemu-system-arm) as part of `ctest --preset host`.
+if(RVP_IS_HOST AND RVP_CROSS_TARGETS)
+  add_test(NAME cortex_a7_suite COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${RVP_A7_BINARY_DIR} --output-on-failure -j 2)
+  add_test(NAME cortex_m4_suite COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${RVP_M4_BINARY_DIR} --output-on-failure -j 2)
+  set_tests_properties(cortex_a7_suite cortex_m4_suite PROPERTIES LABELS cross)
+endif()
