@@ -1,0 +1,18 @@
+# host_tools/fieldsim: the field simulator (truth plants, sensors, environment, scenarios, flight
+# runner). Host only.
+add_library(rvp_fieldsim STATIC
+  noise_stream.hpp
+  truth_state.cpp
+  wind_field.cpp
+  obstacle_map.cpp
+  quad_plant.cpp
+  rover_plant.cpp
+  sensor_suite.cpp
+  scenario_loader.cpp
+)
+target_include_directories(rvp_fieldsim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rvp_fieldsim
+  PUBLIC rvp_core rvp_platform_linux rvp_proto_host rvp_eigen
+  PRIVATE rvp_warnings)
+# Generated protobuf headers are not ours: keep our warning set off them.
+target_include_directories(rvp_fieldsim SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/proto)
