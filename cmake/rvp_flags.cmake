@@ -1,7 +1,9 @@
 # Flags shared by every target. The determinism rules (DESIGN.md §5) apply to the whole tree, not
 # only to core/: core headers are inlined into host tools and tests, and an inlined model step
 # compiled with contraction would give different bits from the one the vehicle ran.
-add_compile_options(-ffp-contract=off -fno-fast-math)
+# -fno-math-errno: lets GCC emit __builtin_sqrtf as one vsqrt.f32/sqrtss with no libm sqrtf call
+# for negative inputs (core/math/basic.hpp). No effect on IEEE results.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno)
 add_compile_definitions(EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
 
 if(RVP_SANITIZE AND RVP_IS_HOST)
