@@ -142,6 +142,11 @@ class CopterAutopilot {
   float z_target_rate_ = 0.0f;
   uint64_t last_t_us_ = 0;
   bool have_t_ = false;
+  bool takeoff_then_item_ = false;   // implicit takeoff before mission item mission_index_
+  bool takeoff_then_guided_ = false;
+  float land_pos_[3] = {0.0f, 0.0f, 0.0f};
+  float last_dest_[3] = {0.0f, 0.0f, 0.0f};
+  bool have_last_dest_ = false;
 };
 
 }  // namespace rvp::core

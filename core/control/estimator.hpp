@@ -120,6 +120,8 @@ class Estimator {
   float accel_ned_mps2_[3] = {0.0f, 0.0f, 0.0f};
   float gps_accel_ned_mps2_[3] = {0.0f, 0.0f, 0.0f};  // low-passed d(GPS vel)/dt
   float last_gps_vel_[3] = {0.0f, 0.0f, 0.0f};
+  float corr_pos_[3] = {0.0f, 0.0f, 0.0f};  // sum of measurement corrections (history offsets)
+  float corr_vel_[3] = {0.0f, 0.0f, 0.0f};
   uint64_t last_gps_t_us_ = 0;
   bool have_last_gps_ = false;
   Axis axis_[3];

@@ -1,5 +1,6 @@
-// Mission: a fixed-capacity list of mission items (MAV_CMD subset) in the local NED frame of the
-// home point. Value type: copy it freely (~0.8 KB). Complexity of every method O(1) except
+// Mission: a fixed-capacity list of mission items (MAV_CMD subset) in the local NED frame of
+// SensorFrame (x north, y east of the origin; altitude above the origin, positive up).
+// A WAYPOINT/LOITER_TIME altitude <= 0 means "keep the previous item's altitude". Value type: copy it freely (~0.8 KB). Complexity of every method O(1) except
 // clear(); Allocates no; Callable from anywhere.
 #pragma once
 
@@ -14,15 +15,15 @@ enum class MissionCmd : uint16_t {
   kWaypoint = 16,     // fly to (x, y, alt); param = hold time s at the waypoint (copter)
   kLoiterTime = 19,   // go to (x, y, alt) and hold there for param seconds
   kRtl = 20,          // return to launch (copter: climb to RTL_ALT, fly home, land)
-  kLand = 21,         // land at (x, y); x = y = 0 and alt = 0 with `here` semantics: see below
+  kLand = 21,         // land at (x, y), or where the vehicle is if `here`
   kTakeoff = 22,      // climb to alt above home at the current horizontal position
 };
 
 struct MissionItem {
   MissionCmd cmd;
-  float x_m;    // north of home
-  float y_m;    // east of home
-  float alt_m;  // above home, positive up (ignored by the rover)
+  float x_m;    // north of the origin
+  float y_m;    // east of the origin
+  float alt_m;  // above the origin, positive up (ignored by the rover)
   float param;  // hold/loiter time s; ignored otherwise
   bool here;    // LAND / LOITER_TIME: use the current position instead of (x, y)
 };

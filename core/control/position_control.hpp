@@ -47,6 +47,7 @@ class PositionControl {
   float accel_xy_cmss_ = 100.0f, accel_z_cmss_ = 250.0f;
   float speed_up_cms_ = 250.0f, speed_dn_cms_ = 150.0f;
   float angle_max_rad_ = 0.5236f;
+  bool last_lean_limited_ = false;
 };
 
 // ArduPilot-style square-root controller: linear (gain p) near zero error, sqrt(2 a |e|) far

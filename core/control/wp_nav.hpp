@@ -47,6 +47,7 @@ class WpNav {
   float speed_ = 0.0f;
   float corner_speed_ = 0.0f;
   float max_speed_ = 5.0f;
+  float leg_max_speed_ = 5.0f;
   float accel_ = 1.0f;
   float radius_ = 2.0f;
   float leash_ = 13.0f;
