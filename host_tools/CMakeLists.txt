@@ -1,3 +1,3 @@
 # host_tools/: the rvplayer CLI and its libraries (host only; may use anything below it).
 add_subdirectory(fieldsim)
-# add_subdirectory(cli)
+add_subdirectory(cli)

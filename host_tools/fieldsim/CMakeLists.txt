@@ -9,6 +9,16 @@ add_library(rvp_fieldsim STATIC
   rover_plant.cpp
   sensor_suite.cpp
   scenario_loader.cpp
+  sensor_spoofer.cpp
+  planned_path.cpp
+  accident_detector.cpp
+  autopilot_port.cpp
+  flight_event.cpp
+  flight_runner.cpp
+  truth_trace_writer.cpp
+  sensor_stream_writer.cpp
+  flight_report.cpp
+  flight_recorder.cpp
 )
 target_include_directories(rvp_fieldsim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rvp_fieldsim

@@ -1,0 +1,9 @@
+# host_tools/cli: the rvplayer executable. Each subcommand is one <name>_command.cpp listed in
+# command_registry.cpp.
+add_executable(rvplayer
+  main.cpp
+  command_registry.cpp
+  fly_command.cpp
+  eval_command.cpp
+)
+target_link_libraries(rvplayer PRIVATE rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)

@@ -1,0 +1,57 @@
+#include "host_tools/fieldsim/flight_recorder.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "host_tools/fieldsim/flight_report.hpp"
+#include "host_tools/fieldsim/sensor_stream_writer.hpp"
+#include "host_tools/fieldsim/truth_trace_writer.hpp"
+
+namespace rvp::fieldsim {
+namespace {
+
+class FanOut final : public FlightObserver {
+ public:
+  FanOut(FlightObserver* a, FlightObserver* b) : a_(a), b_(b) {}
+  void on_tick(const TickRecord& r) override {
+    a_->on_tick(r);
+    b_->on_tick(r);
+  }
+
+ private:
+  FlightObserver* a_;
+  FlightObserver* b_;
+};
+
+}  // namespace
+
+FlightResult fly_to_directory(const rvp::proto::Scenario& sc, const FlyOptions& opt,
+                              const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
+  const fs::path dir(out_dir);
+  const std::string truth_tmp = (dir / "truth.csv.partial").string();
+  const std::string sensors_tmp = (dir / "sensors.bin.partial").string();
+  const uint64_t seed = opt.seed.has_value() ? *opt.seed : sc.seed();
+  const uint16_t rate = sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400 : 50;
+
+  TruthTraceWriter truth(truth_tmp);
+  SensorStreamWriter sensors(sensors_tmp, static_cast<uint16_t>(sc.vehicle()), rate, seed);
+  FanOut both(&truth, &sensors);
+  const FlightResult r = fly(sc, opt, &both);
+  truth.close();
+  sensors.close();
+  const std::string events_tmp = (dir / "events.csv.partial").string();
+  const std::string accident_tmp = (dir / "accident.json.partial").string();
+  write_events_csv(r, events_tmp);
+  write_accident_json(r, accident_tmp);
+  fs::rename(truth_tmp, dir / "truth.csv");
+  fs::rename(sensors_tmp, dir / "sensors.bin");
+  fs::rename(events_tmp, dir / "events.csv");
+  fs::rename(accident_tmp, dir / "accident.json");
+  return r;
+}
+
+}  // namespace rvp::fieldsim
