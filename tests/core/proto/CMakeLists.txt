@@ -4,3 +4,10 @@ rvp_add_gtest(proto_wire_writer_test SOURCES wire_writer_test.cpp LIBS rvp_core)
 rvp_add_gtest(proto_log_encoder_test SOURCES log_encoder_test.cpp LIBS rvp_core)
 rvp_add_gtest(proto_libprotobuf_match_test SOURCES libprotobuf_match_test.cpp
   LIBS rvp_core rvp_proto_host HOST_ONLY)
+# Decodes the hex vectors of proto/SPEC.md, read from the file itself.
+rvp_add_gtest(proto_spec_vectors_test SOURCES spec_vectors_test.cpp
+  LIBS rvp_core rvp_proto_host HOST_ONLY)
+if(TARGET proto_spec_vectors_test)
+  target_compile_definitions(proto_spec_vectors_test PRIVATE
+    RVP_PROTO_SPEC_PATH="${CMAKE_SOURCE_DIR}/proto/SPEC.md")
+endif()
