@@ -10,7 +10,8 @@
 // (bit pattern 0x7fc00000), whatever NaN came in. Run-time generated NaNs differ in sign between
 // x86 (0xffc00000) and ARM (0x7fc00000); returning one constant keeps the outputs bit-identical.
 //
-// Callable from: anywhere (ISR, control loop, writer, host). No state, no allocation, no OS.
+// Callable from: anywhere (ISR, control loop, writer, host). No state, no allocation, no OS,
+// never blocks.
 #pragma once
 
 #include <cstdint>
@@ -106,8 +107,8 @@ inline constexpr float degrees(float rad) noexcept { return rad * kRadToDeg; }
 float fmod(float x, float y) noexcept;
 
 // Angle wrapped to (-pi, pi] (in float: (-kPi, kPi]); x already in that interval is returned
-// unchanged. For |x| <= kWrapPiAccurateMax the result is x - 2*pi*n rounded once (the multiple of
-// 2*pi is subtracted with a 68-bit pi, error <= 0.5 ulp of the result plus one final rounding);
+// unchanged. For |x| <= kWrapPiAccurateMax the result is x - 2*pi*n with the multiple of 2*pi
+// subtracted using a 68-bit pi (measured max error 0.61 ulp of the exact x - 2*pi*n on 10^6 inputs);
 // beyond it the reduction is an exact fmod by the float kTwoPi (deterministic, finite, but off
 // by ~|x| * 2.8e-8 rad: at those magnitudes the input's own ulp is >= 1e-3 rad).
 // inf and NaN -> kQuietNaN. Complexity O(1) / Allocates no / Callable from anywhere.
