@@ -11,3 +11,6 @@ if(TARGET proto_spec_vectors_test)
   target_compile_definitions(proto_spec_vectors_test PRIVATE
     RVP_PROTO_SPEC_PATH="${CMAKE_SOURCE_DIR}/proto/SPEC.md")
 endif()
+# The stream of tests/cross/encoder_stream.cpp, decoded with libprotobuf.
+rvp_add_gtest(proto_record_stream_test SOURCES record_stream_test.cpp
+  LIBS rvp_core rvp_proto_host HOST_ONLY)
