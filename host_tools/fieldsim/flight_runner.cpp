@@ -128,7 +128,23 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
   std::vector<TimedForce> forces;
 
   const double yaw0 = sc.initial_yaw_deg() * kDegToRad;
-  QuadPlant quad_plant;
+  QuadPlantParams qp;
+  if (sc.payload_kg() > 0.0) {
+    // A package slung close below the centre of mass: mass adds fully, inertia a little.
+    const double m0 = qp.mass_kg;
+    qp.mass_kg += sc.payload_kg();
+    qp.ixx_kgm2 += 0.02 * sc.payload_kg() * 0.5;
+    qp.iyy_kgm2 += 0.02 * sc.payload_kg() * 0.5;
+    qp.izz_kgm2 += 0.01 * sc.payload_kg() * 0.5;
+    // Same motors and propellers: full thrust stays, so the hover throttle rises.
+    const double f_hover0 = (1.0 - qp.thrust_expo) * qp.hover_throttle + qp.thrust_expo * qp.hover_throttle * qp.hover_throttle;
+    const double f_hover = f_hover0 * qp.mass_kg / m0;
+    const double e = qp.thrust_expo;
+    qp.hover_throttle = (-(1.0 - e) + std::sqrt((1.0 - e) * (1.0 - e) + 4.0 * e * f_hover)) / (2.0 * e);
+  }
+  qp.cda_xy_m2 += sc.payload_cda_m2();
+  qp.cda_z_m2 += 0.8 * sc.payload_cda_m2();
+  QuadPlant quad_plant(qp);
   RoverPlant rover_plant;
   quad_plant.reset_on_ground(yaw0);
   rover_plant.reset(yaw0);

@@ -100,6 +100,9 @@ void validate_scenario(const rvp::proto::Scenario& s, const std::string& src) {
   check_finite(s.duration_s(), src, "duration_s");
   if (s.duration_s() <= 0.0 || s.duration_s() > 86400.0) fail(src, "duration_s", "must be in (0, 86400]");
   check_finite(s.initial_yaw_deg(), src, "initial_yaw_deg");
+  check_non_negative(s.payload_kg(), src, "payload_kg");
+  check_non_negative(s.payload_cda_m2(), src, "payload_cda_m2");
+  if (s.payload_kg() > 1.5) fail(src, "payload_kg", "at most 1.5 kg (the airframe could not lift more)");
   if (s.mission().waypoint_size() == 0) fail(src, "mission.waypoint", "the mission needs at least one waypoint");
   if (s.mission().waypoint_size() > 28) fail(src, "mission.waypoint", "at most 28 waypoints (autopilot capacity)");
   for (int i = 0; i < s.mission().waypoint_size(); ++i) {
