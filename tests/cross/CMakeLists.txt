@@ -66,3 +66,8 @@ if(RVP_IS_HOST AND RVP_CROSS_TARGETS)
   add_test(NAME cortex_m4_suite COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${RVP_M4_BINARY_DIR} --output-on-failure -j 2)
   set_tests_properties(cortex_a7_suite cortex_m4_suite PROPERTIES LABELS cross)
 endif()
+
+# The log encoder writes the same bytes on every target: a fixed stream of framed log records
+# (tests/core/proto/record_stream.hpp), digests compared; proto_record_stream_test decodes it.
+rvp_add_cross_program(encoder_stream SOURCES encoder_stream.cpp)
+rvp_add_cross_compare(NAME encoder_stream_cross PROGRAM encoder_stream)

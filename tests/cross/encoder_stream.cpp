@@ -17,6 +17,12 @@ constexpr uint64_t kSeed = 0xE5C0DE5EEDULL;
 constexpr uint32_t kRecords = 20000;
 constexpr uint32_t kSectorsPerLine = 64;
 
+// newlib-nano's printf (M4) has no %ll conversions: print 64-bit values as two 32-bit halves.
+void print_hex64(uint64_t v) {
+  std::printf("%08lx%08lx", static_cast<unsigned long>(v >> 32U),
+              static_cast<unsigned long>(v & 0xFFFFFFFFU));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,10 +43,10 @@ int main(int argc, char** argv) {
     }
     ++sector_index;
     if (sector_index % kSectorsPerLine == 0U) {
-      std::printf("sectors %5lu..%5lu fnv1a64 %016llx\n",
-                  static_cast<unsigned long>(sector_index - kSectorsPerLine),
-                  static_cast<unsigned long>(sector_index - 1U),
-                  static_cast<unsigned long long>(group.value()));
+      std::printf("sectors %5lu..%5lu fnv1a64 ", static_cast<unsigned long>(sector_index - kSectorsPerLine),
+                  static_cast<unsigned long>(sector_index - 1U));
+      print_hex64(group.value());
+      std::printf("\n");
       group = rvp::test::Fnv1a64{};
     }
   };
@@ -51,8 +57,10 @@ int main(int argc, char** argv) {
               static_cast<unsigned long>(st.per_kind[2]), static_cast<unsigned long>(st.per_kind[3]),
               static_cast<unsigned long>(st.per_kind[4]), static_cast<unsigned long>(st.per_kind[5]),
               static_cast<unsigned long>(st.per_kind[6]));
-  std::printf("stream sectors %lu bytes %llu fnv1a64 %016llx encode %s\n",
-              static_cast<unsigned long>(st.sectors), static_cast<unsigned long long>(st.bytes),
-              static_cast<unsigned long long>(all.value()), st.ok ? "ok" : "FAILED");
+  // bytes < 2^32 for this stream (about 1.3 MB).
+  std::printf("digest stream sectors %lu bytes %lu fnv1a64 ", static_cast<unsigned long>(st.sectors),
+              static_cast<unsigned long>(st.bytes));
+  print_hex64(all.value());
+  std::printf(" encode %s\n", st.ok ? "ok" : "FAILED");
   return st.ok ? 0 : 1;
 }
