@@ -1,1 +1,8 @@
 # tests for core/logger
+find_package(Threads REQUIRED)
+rvp_add_gtest(core_logger_spsc_ring_test SOURCES spsc_ring_test.cpp LIBS rvp_core rvp_warnings)
+rvp_add_gtest(core_logger_priority_ring_test SOURCES priority_ring_test.cpp LIBS rvp_core rvp_warnings)
+# Thread-heavy: host only (qemu-arm user mode serialises threads and is ~20x slower). Also run
+# under the host-tsan preset.
+rvp_add_gtest(core_logger_priority_ring_stress_test SOURCES priority_ring_stress_test.cpp
+  LIBS rvp_core rvp_warnings Threads::Threads HOST_ONLY LABELS stress)

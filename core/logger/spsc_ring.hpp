@@ -1,0 +1,211 @@
+// SpscRing<T, N> — bounded, lock-free, wait-free single-producer / single-consumer FIFO.
+//
+// Purpose: hand records from the 400 Hz control context (producer: timer ISR on the M4,
+// SCHED_FIFO thread on Linux) to the log writer (consumer: thread mode / low-priority thread).
+// The producer never blocks and never spins: try_push() returns false when the ring is full and
+// the caller counts the drop (PriorityRing does; STYLE.md §14).
+//
+// Limits: N is a power of two, 2 <= N <= 2^30; all N slots are usable. T may be non-trivial
+// (constructed in place, destroyed on pop or when the ring is destroyed).
+// RAM: 4 cache lines (256 B) of indices + N slots, rounded up to 64 B;
+//      sizeof(SpscRing<T, N>) == 256 + round_up(N * sizeof(T), 64) for sizeof(T) % 64 == 0 types.
+//
+// ---------------------------------------------------------------------------------------------
+// Memory-order contract (read this before touching the code)
+// ---------------------------------------------------------------------------------------------
+// Indices are free-running uint32_t counters (they wrap modulo 2^32; since N divides 2^32 the slot
+// is `index & (N - 1)` and the occupancy is the unsigned difference `write - read`, in [0, N]).
+//
+//   write_idx_       written ONLY by the producer; read by the consumer.
+//   read_idx_cache_  producer-private copy of read_idx_ (never touched by the consumer).
+//   read_idx_        written ONLY by the consumer; read by the producer.
+//   write_idx_cache_ consumer-private copy of write_idx_ (never touched by the producer).
+//   high_water_      written ONLY by the consumer (relaxed), read by anyone (relaxed).
+//
+// Producer (try_push / try_emplace / can_push):
+//   P1 load write_idx_  relaxed   — its own index, nobody else writes it.
+//   P2 if the cached copy says full: load read_idx_ acquire. Pairs with C4: once the producer
+//      sees read index r, the consumer's destruction of / reads from slots < r happened-before,
+//      so the producer may construct into those slots.
+//   P3 construct T in slot (write & (N-1)).
+//   P4 store write_idx_ = write + 1  release. Pairs with C2: the slot contents written in P3
+//      are visible to a consumer that observes the new index.
+// Consumer (front / pop / try_pop):
+//   C1 load read_idx_  relaxed   — its own index.
+//   C2 if the cached copy says empty: load write_idx_ acquire (pairs with P4).
+//   C3 read / move from / destroy T in slot (read & (N-1)).
+//   C4 store read_idx_ = read + 1  release (pairs with P2).
+//
+// Guaranteed: FIFO order; every element pushed is popped exactly once (or destroyed with the
+// ring); neither side ever waits for the other; on the M4 (single core) the same argument holds
+// with the ISR as producer — each side's index is a single aligned 32-bit store, atomic on ARMv7-M.
+// NOT guaranteed: size_approx() is a snapshot that may be stale by the time it returns;
+// high_water() is the largest occupancy the consumer observed when it refreshed its copy of the
+// producer's index (a lower bound of the true peak). A second producer or a second consumer is
+// undefined behaviour (a data race on the cached copies and on the slots) — not detected.
+// The destructor must not run concurrently with either side.
+//
+// Padding: each of the four index words sits on its own 64-byte line (A7/x86 caches; STYLE.md
+// §13) so that the producer's writes do not invalidate the consumer's private cache and vice
+// versa. On the M4 (no data cache) this costs 240 B and is kept for uniformity.
+#pragma once
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+#include "hal/assert.hpp"
+
+namespace rvp::core {
+
+inline constexpr std::size_t kCacheLineBytes = 64;
+
+template <class T, uint32_t N>
+class SpscRing {
+  static_assert(N >= 2 && (N & (N - 1u)) == 0u, "SpscRing: N must be a power of two >= 2");
+  static_assert(N <= (1u << 30), "SpscRing: N too large");
+  static_assert(std::atomic<uint32_t>::is_always_lock_free, "SpscRing needs lock-free 32-bit atomics");
+  static_assert(std::is_nothrow_destructible_v<T>, "SpscRing: T must be nothrow destructible");
+
+ public:
+  using value_type = T;
+  static constexpr uint32_t kCapacity = N;
+
+  SpscRing() noexcept = default;
+  SpscRing(const SpscRing&) = delete;
+  SpscRing& operator=(const SpscRing&) = delete;
+
+  // Destroys the elements still queued. Must not run concurrently with either side.
+  ~SpscRing() {
+    const uint32_t w = write_idx_.load(std::memory_order_acquire);
+    for (uint32_t r = read_idx_.load(std::memory_order_relaxed); r != w; ++r) {
+      slots_[r & kMask].value.~T();
+    }
+  }
+
+  static constexpr uint32_t capacity() noexcept { return N; }
+
+  // ---- producer side -------------------------------------------------------------------------
+
+  // True if a push would succeed now. Refreshes the producer's copy of the read index when the
+  // cached copy says full. A later push by the same producer is then guaranteed to succeed (the
+  // consumer only ever frees slots).
+  // Complexity O(1). Allocates no. Blocks no. Callable from: the producer only.
+  bool can_push() noexcept {
+    const uint32_t w = write_idx_.load(std::memory_order_relaxed);  // P1
+    if (w - read_idx_cache_ == N) {
+      read_idx_cache_ = read_idx_.load(std::memory_order_acquire);  // P2
+      if (w - read_idx_cache_ == N) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Constructs T(args...) in the next slot; false (nothing constructed) when full.
+  // Complexity O(1) + T's constructor. Allocates no. Blocks no. Callable from: the producer only.
+  template <class... Args>
+  bool try_emplace(Args&&... args) noexcept(std::is_nothrow_constructible_v<T, Args&&...>) {
+    if (!can_push()) {
+      return false;
+    }
+    const uint32_t w = write_idx_.load(std::memory_order_relaxed);
+    ::new (static_cast<void*>(&slots_[w & kMask].value)) T(std::forward<Args>(args)...);  // P3
+    write_idx_.store(w + 1u, std::memory_order_release);                               // P4
+    return true;
+  }
+
+  bool try_push(const T& v) noexcept(std::is_nothrow_copy_constructible_v<T>) { return try_emplace(v); }
+  bool try_push(T&& v) noexcept(std::is_nothrow_move_constructible_v<T>) { return try_emplace(std::move(v)); }
+
+  // Default-initialises T in the next slot, lets fill(T&) write it in place, then publishes it.
+  // Saves a copy of large records in the control context. fill must not throw.
+  // Complexity O(1) + fill. Allocates no. Blocks no. Callable from: the producer only.
+  template <class Fill>
+  bool try_push_with(Fill&& fill) noexcept {
+    if (!can_push()) {
+      return false;
+    }
+    const uint32_t w = write_idx_.load(std::memory_order_relaxed);
+    T* p = ::new (static_cast<void*>(&slots_[w & kMask].value)) T;  // P3 (default-init)
+    fill(*p);
+    write_idx_.store(w + 1u, std::memory_order_release);  // P4
+    return true;
+  }
+
+  // ---- consumer side -------------------------------------------------------------------------
+
+  // The oldest element, or nullptr when empty. Stays valid until pop().
+  // Complexity O(1). Allocates no. Blocks no. Callable from: the consumer only.
+  T* front() noexcept {
+    const uint32_t r = read_idx_.load(std::memory_order_relaxed);  // C1
+    if (r == write_idx_cache_) {
+      write_idx_cache_ = write_idx_.load(std::memory_order_acquire);  // C2
+      if (r == write_idx_cache_) {
+        return nullptr;
+      }
+      const uint32_t seen = write_idx_cache_ - r;
+      if (seen > high_water_.load(std::memory_order_relaxed)) {
+        high_water_.store(seen, std::memory_order_relaxed);
+      }
+    }
+    return &slots_[r & kMask].value;  // C3
+  }
+
+  // Destroys the oldest element. Precondition: front() returned non-null since the last pop().
+  // Complexity O(1) + ~T. Allocates no. Blocks no. Callable from: the consumer only.
+  void pop() noexcept {
+    const uint32_t r = read_idx_.load(std::memory_order_relaxed);
+    RVP_ASSERT(r != write_idx_cache_);
+    slots_[r & kMask].value.~T();                        // C3
+    read_idx_.store(r + 1u, std::memory_order_release);  // C4
+  }
+
+  // Moves the oldest element into out; false when empty.
+  // Complexity O(1). Allocates no. Blocks no. Callable from: the consumer only.
+  bool try_pop(T& out) noexcept(std::is_nothrow_move_assignable_v<T>) {
+    T* p = front();
+    if (p == nullptr) {
+      return false;
+    }
+    out = std::move(*p);
+    pop();
+    return true;
+  }
+
+  // ---- either side (diagnostics) -------------------------------------------------------------
+
+  // Snapshot of the occupancy in [0, N]; stale as soon as it returns (see contract).
+  // Complexity O(1). Allocates no. Blocks no. Callable from: any context.
+  uint32_t size_approx() const noexcept {
+    const uint32_t r = read_idx_.load(std::memory_order_acquire);   // read first: w >= r then
+    const uint32_t w = write_idx_.load(std::memory_order_acquire);
+    const uint32_t n = w - r;
+    return n > N ? N : n;
+  }
+
+  // Largest occupancy the consumer has observed; monotonic. Callable from: any context.
+  uint32_t high_water() const noexcept { return high_water_.load(std::memory_order_relaxed); }
+
+ private:
+  static constexpr uint32_t kMask = N - 1u;
+
+  // A union gives typed, correctly aligned raw storage without casts; T lives only between
+  // construction (push) and destruction (pop).
+  union Slot {
+    Slot() noexcept {}
+    ~Slot() {}
+    T value;
+  };
+
+  alignas(kCacheLineBytes) std::atomic<uint32_t> write_idx_{0};   // producer writes
+  alignas(kCacheLineBytes) uint32_t read_idx_cache_{0};           // producer-private
+  alignas(kCacheLineBytes) std::atomic<uint32_t> read_idx_{0};    // consumer writes
+  alignas(kCacheLineBytes) uint32_t write_idx_cache_{0};          // consumer-private
+  std::atomic<uint32_t> high_water_{0};                           // consumer writes
+  alignas(kCacheLineBytes) Slot slots_[N];
+};
+
+}  // namespace rvp::core
