@@ -118,6 +118,7 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
   if (!quad) {
     scfg.gyro_noise_radps = 0.002;  // 50 Hz samples are averaged over more raw IMU readings
     scfg.accel_noise_mps2 = 0.03;
+    scfg.gps_vel_noise_mps = 0.03;  // ground vehicle: low dynamics, Doppler speed is cleaner
   }
   for (const auto& c : env.canyon()) {
     scfg.canyons.push_back(CanyonRegion{c.north_min_m(), c.north_max_m(), c.east_min_m(), c.east_max_m(),

@@ -103,7 +103,12 @@ void RoverPlant::substep(double h, double throttle, double steering, const Eigen
     }
     const double f_n = std::max(0.0, p_.contact_stiffness_npm * contact.depth_m -
                                          p_.contact_damping_nspm * v_n);
-    const Eigen::Vector2d f = nn * f_n;
+    // Tangential friction against the obstacle (rubber bumper on clothing / a cone's base): the
+    // rover does not simply slide round it.
+    const Eigen::Vector2d tang(-nn.y(), nn.x());
+    const double v_t = vel_ned.x() * tang.x() + vel_ned.y() * tang.y();
+    const double f_t = -std::clamp(200.0 * v_t, -p_.contact_friction * f_n, p_.contact_friction * f_n);
+    const Eigen::Vector2d f = nn * f_n + tang * f_t;
     fx += c * f.x() + s * f.y();
     fy += -s * f.x() + c * f.y();
     if (contact_obstacle_ != contact.obstacle) contact_s_ = 0.0;

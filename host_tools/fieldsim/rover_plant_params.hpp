@@ -34,6 +34,7 @@ struct RoverPlantParams {
   double body_radius_m = 0.28;
   double contact_stiffness_npm = 4000.0;
   double contact_damping_nspm = 120.0;
+  double contact_friction = 0.9;
   double crash_impact_mps = 4.0;  // obstacle hit faster than this breaks the rover
 };
 

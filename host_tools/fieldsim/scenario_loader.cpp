@@ -1,5 +1,7 @@
 #include "host_tools/fieldsim/scenario_loader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -76,8 +78,23 @@ rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::str
   parser.RecordErrorsTo(&errors);
   if (!parser.ParseFromString(text, &s)) {
     std::ostringstream os;
-    os << source_name << ":" << (errors.line_ + 1) << ":" << (errors.column_ + 1) << ": "
-       << (errors.has_error_ ? errors.message_ : std::string("parse error"));
+    os << source_name << ":" << (errors.line_ + 1) << ":" << (errors.column_ + 1) << ": ";
+    // Name the field whose value failed, from the source line (the parser says only "Expected
+    // integer" for a bad value).
+    std::istringstream lines(text);
+    std::string line;
+    for (int i = 0; i <= errors.line_ && std::getline(lines, line); ++i) {
+    }
+    const size_t col = std::min(line.size(), static_cast<size_t>(std::max(0, errors.column_)));
+    const size_t colon = line.rfind(':', col > 0 ? col - 1 : 0);
+    if (colon != std::string::npos && colon < line.size()) {
+      size_t end = colon;
+      while (end > 0 && line[end - 1] == ' ') --end;
+      size_t begin = end;
+      while (begin > 0 && (std::isalnum(static_cast<unsigned char>(line[begin - 1])) != 0 || line[begin - 1] == '_')) --begin;
+      if (begin < end) os << "field '" << line.substr(begin, end - begin) << "': ";
+    }
+    os << (errors.has_error_ ? errors.message_ : std::string("parse error"));
     throw ScenarioError(os.str());
   }
   validate_scenario(s, source_name);

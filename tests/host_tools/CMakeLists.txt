@@ -1,0 +1,2 @@
+# tests for host_tools/ (host only).
+add_subdirectory(fieldsim)
