@@ -1,11 +1,12 @@
 // FixedString<N>: a bounded string for log records (parameter names, mode names, build ids).
 //
-// Holds up to N printable-ASCII characters (0x20..0x7E) inline, no terminator needed, trivially
+// Holds up to N printable-ASCII characters (0x20..0x7E) inline, no terminator needed. Trivially
 // copyable and trivially default-constructible (records travel through the ring buffer by value
-// and sit in unions), so like every record struct it must be value-initialised: `FixedString<16>
-// s{};` is the empty string, a default-initialised one holds indeterminate bytes. Printable ASCII only, because a
-// proto3 `string` must be valid UTF-8 or libprotobuf refuses to parse it: restricting the
-// alphabet at assignment makes every encoded record decodable. Footprint: N + 1 bytes.
+// and sit in unions), so, like every record struct, it must be value-initialised:
+// `FixedString<16> s{};` is the empty string; a default-initialised one holds indeterminate bytes.
+// Printable ASCII only, because a proto3 `string` must be valid UTF-8 or libprotobuf refuses to
+// parse it: restricting the alphabet at assignment makes every encoded record decodable.
+// Footprint: N + 1 bytes.
 //
 // Complexity O(N) for assign, O(1) otherwise / Allocates no / Callable from any context.
 #pragma once

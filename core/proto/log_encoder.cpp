@@ -256,8 +256,12 @@ size_t encoded_size(const RawSensorsRecord& r, Form form) noexcept { return size
 size_t encoded_size(const EventRecord& r, Form form) noexcept { return size_of(r, form); }
 size_t encoded_size(const GapRecord& r, Form form) noexcept { return size_of(r, form); }
 
-Status encode(const BootRecord& r, Writer& w, Form form) noexcept { return encode_any(r, w, form); }
-Status encode(const StateRecord& r, Writer& w, Form form) noexcept { return encode_any(r, w, form); }
+Status encode(const BootRecord& r, Writer& w, Form form) noexcept {
+  return encode_any(r, w, form);
+}
+Status encode(const StateRecord& r, Writer& w, Form form) noexcept {
+  return encode_any(r, w, form);
+}
 Status encode(const DisturbanceRecord& r, Writer& w, Form form) noexcept {
   if (!valid(r)) {
     return Status::kInvalidArgument;
@@ -267,7 +271,11 @@ Status encode(const DisturbanceRecord& r, Writer& w, Form form) noexcept {
 Status encode(const RawSensorsRecord& r, Writer& w, Form form) noexcept {
   return encode_any(r, w, form);
 }
-Status encode(const EventRecord& r, Writer& w, Form form) noexcept { return encode_any(r, w, form); }
-Status encode(const GapRecord& r, Writer& w, Form form) noexcept { return encode_any(r, w, form); }
+Status encode(const EventRecord& r, Writer& w, Form form) noexcept {
+  return encode_any(r, w, form);
+}
+Status encode(const GapRecord& r, Writer& w, Form form) noexcept {
+  return encode_any(r, w, form);
+}
 
 }  // namespace rvp::core::pb

@@ -45,11 +45,14 @@ size_t encoded_size(const EventRecord& r, Form form = Form::kFramed) noexcept;
 size_t encoded_size(const GapRecord& r, Form form = Form::kFramed) noexcept;
 
 // Appends the record to `w`. kOk, or kNoSpace with nothing written (see above).
-// DisturbanceRecord with pred_err_count not in {0, kPredErrCount} -> kInvalidArgument.
+// DisturbanceRecord with pred_err_count not in {0, kPredErrCount} -> kInvalidArgument (and
+// encoded_size() measures it as if the count were 0).
 [[nodiscard]] Status encode(const BootRecord& r, Writer& w, Form form = Form::kFramed) noexcept;
 [[nodiscard]] Status encode(const StateRecord& r, Writer& w, Form form = Form::kFramed) noexcept;
-[[nodiscard]] Status encode(const DisturbanceRecord& r, Writer& w, Form form = Form::kFramed) noexcept;
-[[nodiscard]] Status encode(const RawSensorsRecord& r, Writer& w, Form form = Form::kFramed) noexcept;
+[[nodiscard]] Status encode(const DisturbanceRecord& r, Writer& w,
+                            Form form = Form::kFramed) noexcept;
+[[nodiscard]] Status encode(const RawSensorsRecord& r, Writer& w,
+                            Form form = Form::kFramed) noexcept;
 [[nodiscard]] Status encode(const EventRecord& r, Writer& w, Form form = Form::kFramed) noexcept;
 [[nodiscard]] Status encode(const GapRecord& r, Writer& w, Form form = Form::kFramed) noexcept;
 

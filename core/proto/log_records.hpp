@@ -3,9 +3,11 @@
 // One struct per message, same field names and units; field comments are in log.proto and not
 // repeated here. Every struct is trivially copyable (records are passed through the ring buffer
 // by value) and value-initialises to the proto3 defaults (`StateRecord r{};` is an all-default
-// message; a default-initialised one holds indeterminate values, as any C struct). Strings are FixedString<N> (printable ASCII, capacity as noted). 3-vectors are
-// float[3] and always encoded with 3 elements; sub-messages that may be absent have a `has_`
-// flag. Enum values equal the .proto numbers. Sizes are pinned with static_assert at the end.
+// message; a default-initialised one holds indeterminate values, as any C struct). Strings are
+// FixedString<N> (printable ASCII, capacity as noted). 3-vectors are float[3] and always encoded
+// with 3 elements; sub-messages that may be absent have a `has_` flag. EventRecord is a tagged
+// union (`kind` selects the member). Enum values equal the .proto numbers. Sizes are pinned with
+// static_assert at the end.
 //
 // Allocates no. Callable from any context.
 #pragma once
@@ -205,18 +207,19 @@ struct GapRecord {
   uint32_t bytes;
 };
 
-// Footprints (ring-buffer slot sizing). Generous bounds; exact values vary by ABI.
+// Footprints (ring-buffer slot sizing): upper bounds, checked on every target.
 static_assert(sizeof(BootRecord) <= 128, "BootRecord footprint");
 static_assert(sizeof(StateRecord) <= 56, "StateRecord footprint");
 static_assert(sizeof(DisturbanceRecord) <= 96, "DisturbanceRecord footprint");
 static_assert(sizeof(RawSensorsRecord) <= 128, "RawSensorsRecord footprint");
 static_assert(sizeof(EventRecord) <= 64, "EventRecord footprint");
 static_assert(sizeof(GapRecord) <= 48, "GapRecord footprint");
-static_assert(std::is_trivially_copyable_v<BootRecord> && std::is_trivially_copyable_v<StateRecord> &&
-                  std::is_trivially_copyable_v<DisturbanceRecord> &&
-                  std::is_trivially_copyable_v<RawSensorsRecord> &&
-                  std::is_trivially_copyable_v<EventRecord> && std::is_trivially_copyable_v<GapRecord>,
-              "records travel by value through the ring buffer");
+static_assert(std::is_trivially_copyable_v<BootRecord>, "records travel by value");
+static_assert(std::is_trivially_copyable_v<StateRecord>, "records travel by value");
+static_assert(std::is_trivially_copyable_v<DisturbanceRecord>, "records travel by value");
+static_assert(std::is_trivially_copyable_v<RawSensorsRecord>, "records travel by value");
+static_assert(std::is_trivially_copyable_v<EventRecord>, "records travel by value");
+static_assert(std::is_trivially_copyable_v<GapRecord>, "records travel by value");
 static_assert(std::is_trivially_default_constructible_v<EventRecord>, "no hidden constructors");
 
 }  // namespace rvp::core::pb
