@@ -232,7 +232,7 @@ void Estimator::fuse_gps(const SensorFrame& f, float /*dt*/) noexcept {
   // Manoeuvre acceleration from GPS velocity differences (for the tilt reference).
   if (have_last_gps_ && f.t_us > last_gps_t_us_) {
     const float dtg = static_cast<float>(f.t_us - last_gps_t_us_) * 1.0e-6f;
-    const float alpha = dtg / (dtg + 0.3f);
+    const float alpha = dtg / (dtg + 1.0f);  // ~1 s: GPS velocity noise must not tilt us
     for (int k = 0; k < 3; ++k) {
       const float acc = cm::constrain((g.vel_ned_mps[k] - last_gps_vel_[k]) / dtg, -20.0f, 20.0f);
       gps_accel_ned_mps2_[k] += alpha * (acc - gps_accel_ned_mps2_[k]);

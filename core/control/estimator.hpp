@@ -47,7 +47,7 @@ struct EstimatorConfig {
   float range_max_use_m = 5.0f;       // rangefinder fused for height only below this
   float baro_noise_m = 0.5f;
   float gps_vel_noise_mps = 0.3f;
-  float accel_noise_mps2 = 0.35f;     // process noise of the velocity state
+  float accel_noise_mps2 = 0.15f;     // process noise of the velocity state
 };
 
 struct EstimatorStatus {

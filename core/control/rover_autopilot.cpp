@@ -384,7 +384,10 @@ ActuatorCommand RoverAutopilot::update(const SensorFrame& frame) noexcept {
   target_.pos_ned_m[0] = leg_dest_[0];
   target_.pos_ned_m[1] = leg_dest_[1];
   const bool active = mode_ == RoverMode::kAuto || mode_ == RoverMode::kRtl || mode_ == RoverMode::kGuided;
-  if (crash_.update(armed_, active, s.euler_rad[0], s.euler_rad[1], speed, s.rates_body_radps[2],
+  // DEVIATION(ArduRover uses the raw EKF ground speed): 1 Hz low-pass, so that GPS velocity
+  // noise of a few cm/s around the 0.08 m/s threshold does not keep resetting the blocked timer.
+  const float speed_filt = speed_lpf_.apply(speed, 1.0f, dt);
+  if (crash_.update(armed_, active, s.euler_rad[0], s.euler_rad[1], speed_filt, s.rates_body_radps[2],
                     throttle_out_, dt)) {
     safety_.crash_detected = true;
     change_mode(RoverMode::kHold, EventReason::kCrashCheck, frame.t_us);

@@ -19,6 +19,7 @@
 #include "core/control/estimator.hpp"
 #include "core/control/event.hpp"
 #include "core/control/l1_nav.hpp"
+#include "core/control/low_pass.hpp"
 #include "core/control/mission.hpp"
 #include "core/control/nav_target.hpp"
 #include "core/control/param_table.hpp"
@@ -85,6 +86,7 @@ class RoverAutopilot {
   Pid speed_pid_;
   Pid steer_pid_;
   RoverCrashCheck crash_;
+  LowPass speed_lpf_;
   Mission mission_;
   NavTarget target_;
   AttitudeTarget att_target_;
