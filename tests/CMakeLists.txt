@@ -32,6 +32,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(storage)
+add_subdirectory(platform)
 add_subdirectory(cross)
 if(RVP_IS_HOST)
   add_subdirectory(host_tools)

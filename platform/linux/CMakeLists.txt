@@ -1,3 +1,9 @@
-# platform/linux: POSIX HAL (host and Cortex-A7).
-add_library(rvp_platform_linux STATIC assert_handler.cpp)
-target_link_libraries(rvp_platform_linux PUBLIC rvp_core rvp_storage PRIVATE rvp_warnings)
+# platform/linux: POSIX HAL (host and Cortex-A7): assert handler, monotonic clock, file block
+# device, SCHED_FIFO control thread, log writer thread (header-only template).
+find_package(Threads REQUIRED)
+add_library(rvp_platform_linux STATIC
+  assert_handler.cpp
+  monotonic_clock.cpp
+  file_block_device.cpp
+  control_thread.cpp)
+target_link_libraries(rvp_platform_linux PUBLIC rvp_core rvp_storage Threads::Threads PRIVATE rvp_warnings)

@@ -1,1 +1,10 @@
 # tests for storage/
+rvp_add_gtest(storage_crc32_test SOURCES crc32_test.cpp LIBS rvp_storage rvp_warnings)
+rvp_add_gtest(storage_sector_format_test SOURCES sector_format_test.cpp LIBS rvp_storage rvp_warnings)
+rvp_add_gtest(storage_log_store_test SOURCES log_store_test.cpp LIBS rvp_storage rvp_warnings)
+rvp_add_gtest(storage_power_loss_test SOURCES power_loss_test.cpp LIBS rvp_storage rvp_warnings)
+rvp_add_gtest(storage_power_loss_full_test SOURCES power_loss_test.cpp LIBS rvp_storage rvp_warnings HOST_ONLY)
+if(TARGET storage_power_loss_full_test)
+  target_compile_definitions(storage_power_loss_full_test PRIVATE RVP_POWER_LOSS_FULL=1)
+endif()
+rvp_add_gtest(storage_log_writer_test SOURCES log_writer_test.cpp LIBS rvp_storage rvp_warnings)

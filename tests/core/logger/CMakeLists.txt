@@ -5,4 +5,4 @@ rvp_add_gtest(core_logger_priority_ring_test SOURCES priority_ring_test.cpp LIBS
 # Thread-heavy: host only (qemu-arm user mode serialises threads and is ~20x slower). Also run
 # under the host-tsan preset.
 rvp_add_gtest(core_logger_priority_ring_stress_test SOURCES priority_ring_stress_test.cpp
-  LIBS rvp_core rvp_warnings Threads::Threads HOST_ONLY LABELS stress)
+  LIBS rvp_core rvp_warnings Threads::Threads HOST_ONLY LABELS stress tsan)

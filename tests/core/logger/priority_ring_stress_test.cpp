@@ -68,6 +68,9 @@ TEST(PriorityRingStress, TwoThreadsExactAccounting) {
   received.reserve(kRecords);
   std::vector<GapInfo> gaps;
   std::atomic<bool> done{false};
+  // Progress counter for the producer's drain barrier. Relaxed on purpose: it must not add
+  // happens-before edges that could hide a race in the ring from TSan.
+  std::atomic<uint32_t> consumed{0};
   uint32_t produced[kKinds] = {};
   bool seq_ok = true;
   bool payload_ok = true;
@@ -81,6 +84,7 @@ TEST(PriorityRingStress, TwoThreadsExactAccounting) {
       bool got = false;
       while (ring->try_pop(rec)) {
         got = true;
+        consumed.store(expected_seq + 1u, std::memory_order_relaxed);
         if (rec.seq != expected_seq++) {
           seq_ok = false;
         }
@@ -135,6 +139,18 @@ TEST(PriorityRingStress, TwoThreadsExactAccounting) {
     if ((i & 63u) == 0u) {
       (void)ring->flush_gap();
     }
+    // Every 2048 records wait until the consumer has caught up, so that a consumer starved by
+    // the OS scheduler (2 shared cores) still sees traffic; between barriers the producer runs
+    // free and the consumer's random stalls cause drop episodes.
+    if ((i & 2047u) == 2047u) {
+      uint32_t accepted = 0;
+      for (const auto& l : ring->diagnostics().lanes) {
+        accepted += l.accepted;
+      }
+      while (consumed.load(std::memory_order_relaxed) < accepted) {
+        std::this_thread::yield();
+      }
+    }
     // Pace the producer a little (a control tick does work between pushes) so that the consumer
     // keeps up most of the time and its stalls create many separate drop episodes.
     volatile uint32_t sink = 0;
@@ -175,7 +191,9 @@ TEST(PriorityRingStress, TwoThreadsExactAccounting) {
   }
   EXPECT_EQ(dropped[kKindEvent], 0u) << "an event was dropped";
   EXPECT_GT(produced[kKindEvent], 100u);
-  EXPECT_GT(received.size(), drops.size()) << "consumer too slow: the test checks too little";
+  // Enough traffic on both sides for the checks to mean something (holds under TSan, ~10x slower).
+  EXPECT_GT(received.size(), 5000u);
+  EXPECT_GT(gaps.size(), 10u);
   // The gaps partition the drop list in order.
   size_t di = 0;
   for (size_t gi = 0; gi < gaps.size(); ++gi) {
