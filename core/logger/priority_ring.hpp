@@ -48,6 +48,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "core/logger/ring_record.hpp"
 #include "core/logger/spsc_ring.hpp"
@@ -77,7 +78,7 @@ class PriorityRing {
   static constexpr uint32_t kStateCapacity = kStateCap;
   static constexpr uint32_t kBulkCapacity = kBulkCap;
 
-  PriorityRing() noexcept = default;
+  constexpr PriorityRing() noexcept = default;
   PriorityRing(const PriorityRing&) = delete;
   PriorityRing& operator=(const PriorityRing&) = delete;
 
@@ -271,5 +272,6 @@ class PriorityRing {
 using LoggerRing = PriorityRing<>;
 static_assert(sizeof(SpscRing<RingRecord, 64>) == 256 + 64 * 128, "SpscRing layout");
 static_assert(sizeof(LoggerRing) <= 13312, "LoggerRing RAM budget (13 KiB)");
+static_assert(std::is_trivially_destructible_v<LoggerRing>, "a static ring needs no atexit destructor");
 
 }  // namespace rvp::core

@@ -62,8 +62,27 @@ namespace rvp::core {
 
 inline constexpr std::size_t kCacheLineBytes = 64;
 
+namespace detail {
+
+// Typed, correctly aligned raw storage for one T without casts; T lives only between push and
+// pop. The trivially destructible variant keeps the whole ring trivially destructible, so a
+// static ring on the M4 needs neither a static constructor nor an atexit destructor.
+template <class T, bool kTrivial = std::is_trivially_destructible_v<T>>
+union SpscSlot {
+  constexpr SpscSlot() noexcept : unused() {}
+  char unused;
+  T value;
+};
+template <class T>
+union SpscSlot<T, false> {
+  constexpr SpscSlot() noexcept : unused() {}
+  ~SpscSlot() {}
+  char unused;
+  T value;
+};
+
 template <class T, uint32_t N>
-class SpscRing {
+class SpscRingCore {
   static_assert(N >= 2 && (N & (N - 1u)) == 0u, "SpscRing: N must be a power of two >= 2");
   static_assert(N <= (1u << 30), "SpscRing: N too large");
   static_assert(std::atomic<uint32_t>::is_always_lock_free, "SpscRing needs lock-free 32-bit atomics");
@@ -73,17 +92,9 @@ class SpscRing {
   using value_type = T;
   static constexpr uint32_t kCapacity = N;
 
-  SpscRing() noexcept = default;
-  SpscRing(const SpscRing&) = delete;
-  SpscRing& operator=(const SpscRing&) = delete;
-
-  // Destroys the elements still queued. Must not run concurrently with either side.
-  ~SpscRing() {
-    const uint32_t w = write_idx_.load(std::memory_order_acquire);
-    for (uint32_t r = read_idx_.load(std::memory_order_relaxed); r != w; ++r) {
-      slots_[r & kMask].value.~T();
-    }
-  }
+  constexpr SpscRingCore() noexcept = default;
+  SpscRingCore(const SpscRingCore&) = delete;
+  SpscRingCore& operator=(const SpscRingCore&) = delete;
 
   static constexpr uint32_t capacity() noexcept { return N; }
 
@@ -189,16 +200,18 @@ class SpscRing {
   // Largest occupancy the consumer has observed; monotonic. Callable from: any context.
   uint32_t high_water() const noexcept { return high_water_.load(std::memory_order_relaxed); }
 
+ protected:
+  // Destroys the elements still queued (non-trivial T only). Not concurrent with either side.
+  void destroy_all() noexcept {
+    const uint32_t w = write_idx_.load(std::memory_order_acquire);
+    for (uint32_t r = read_idx_.load(std::memory_order_relaxed); r != w; ++r) {
+      slots_[r & kMask].value.~T();
+    }
+  }
+
  private:
   static constexpr uint32_t kMask = N - 1u;
-
-  // A union gives typed, correctly aligned raw storage without casts; T lives only between
-  // construction (push) and destruction (pop).
-  union Slot {
-    Slot() noexcept {}
-    ~Slot() {}
-    T value;
-  };
+  using Slot = SpscSlot<T>;
 
   alignas(kCacheLineBytes) std::atomic<uint32_t> write_idx_{0};   // producer writes
   alignas(kCacheLineBytes) uint32_t read_idx_cache_{0};           // producer-private
@@ -206,6 +219,25 @@ class SpscRing {
   alignas(kCacheLineBytes) uint32_t write_idx_cache_{0};          // consumer-private
   std::atomic<uint32_t> high_water_{0};                           // consumer writes
   alignas(kCacheLineBytes) Slot slots_[N];
+};
+
+}  // namespace detail
+
+// The ring. For trivially destructible T it is trivially destructible itself; otherwise its
+// destructor destroys the elements still queued (must not run concurrently with either side).
+template <class T, uint32_t N, bool kTrivialDtor = std::is_trivially_destructible_v<T>>
+class SpscRing : public detail::SpscRingCore<T, N> {
+ public:
+  constexpr SpscRing() noexcept = default;
+};
+
+template <class T, uint32_t N>
+class SpscRing<T, N, false> : public detail::SpscRingCore<T, N> {
+ public:
+  constexpr SpscRing() noexcept = default;
+  SpscRing(const SpscRing&) = delete;
+  SpscRing& operator=(const SpscRing&) = delete;
+  ~SpscRing() { this->destroy_all(); }
 };
 
 }  // namespace rvp::core

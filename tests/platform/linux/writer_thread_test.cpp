@@ -73,7 +73,7 @@ TEST(WriterThread, DrainsRingIntoFileWithExactAccounting) {
                       ++pr->dropped[kind];
                     }
                     (void)pr->ring->flush_gap();
-                    if (i % 64u == 0u) {
+                    if (i % 16u == 0u) {
                       std::this_thread::sleep_for(std::chrono::microseconds(50));  // ~ a control period
                     }
                   }
