@@ -1,1 +1,2 @@
-# core/model: sources are added to rvp_core with target_sources(rvp_core PRIVATE ...).
+# core/model: on-board dynamics models, shared by the logger (shadow model) and the replayer.
+target_sources(rvp_core PRIVATE quad_model.cpp rover_model.cpp)

@@ -67,6 +67,28 @@ if(RVP_IS_HOST AND RVP_CROSS_TARGETS)
   set_tests_properties(cortex_a7_suite cortex_m4_suite PROPERTIES LABELS cross)
 endif()
 
+# No libm transcendental and no heap referenced from core/ objects, on every target.
+add_test(NAME core_symbols_${RVP_TARGET}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.sh ${CMAKE_NM} $<TARGET_FILE:rvp_core>)
+# ...and the check itself can fail: an archive that calls sinf must be rejected.
+add_library(rvp_symbol_check_canary STATIC EXCLUDE_FROM_ALL symbol_check_canary.cpp)
+add_test(NAME core_symbols_canary_build
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target rvp_symbol_check_canary)
+add_test(NAME core_symbols_canary_rejected
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.sh ${CMAKE_NM} $<TARGET_FILE:rvp_symbol_check_canary>)
+set_tests_properties(core_symbols_canary_rejected PROPERTIES WILL_FAIL ON DEPENDS core_symbols_canary_build)
+
+# Determinism proof: golden vectors through core/math, Eigen and the model step.
+rvp_add_cross_program(golden_vectors SOURCES golden_vectors.cpp LIBS rvp_eigen)
+rvp_add_cross_compare(NAME determinism_golden_vectors PROGRAM golden_vectors)
+# Negative control: the same program with the C library's transcendentals must diverge
+# (newlib on the M4 vs glibc on x86-64/A7), showing the comparison can fail.
+rvp_add_cross_program(golden_vectors_libm SOURCES golden_vectors.cpp LIBS rvp_eigen DEFINITIONS RVP_GOLDEN_USE_LIBM)
+rvp_add_cross_compare(NAME determinism_negative_libm PROGRAM golden_vectors_libm EXPECT_DIFFER)
+# Second negative control: contraction to FMA allowed in the golden TU.
+rvp_add_cross_program(golden_vectors_contract SOURCES golden_vectors.cpp LIBS rvp_eigen OPTIONS -ffp-contract=fast)
+rvp_add_cross_compare(NAME determinism_negative_contract PROGRAM golden_vectors_contract EXPECT_DIFFER)
+
 # The log encoder writes the same bytes on every target: a fixed stream of framed log records
 # (tests/core/proto/record_stream.hpp), digests compared; proto_record_stream_test decodes it.
 rvp_add_cross_program(encoder_stream SOURCES encoder_stream.cpp)
