@@ -62,7 +62,7 @@ Status FileBlockDevice::read(uint32_t first_sector, uint8_t* dst, uint32_t count
   }
   const int fd = fd_;
   return transfer([&](size_t at, size_t n, off_t off) { return ::pread(fd, dst + at, n, off); },
-                  static_cast<size_t>(count) * kSectorBytes, static_cast<off_t>(first_sector) * kSectorBytes);
+                  static_cast<size_t>(count) * kSectorBytes, static_cast<off_t>(first_sector) * static_cast<off_t>(kSectorBytes));
 }
 
 Status FileBlockDevice::write(uint32_t first_sector, const uint8_t* src, uint32_t count) noexcept {
@@ -71,7 +71,7 @@ Status FileBlockDevice::write(uint32_t first_sector, const uint8_t* src, uint32_
   }
   const int fd = fd_;
   return transfer([&](size_t at, size_t n, off_t off) { return ::pwrite(fd, src + at, n, off); },
-                  static_cast<size_t>(count) * kSectorBytes, static_cast<off_t>(first_sector) * kSectorBytes);
+                  static_cast<size_t>(count) * kSectorBytes, static_cast<off_t>(first_sector) * static_cast<off_t>(kSectorBytes));
 }
 
 Status FileBlockDevice::sync() noexcept {
