@@ -1,7 +1,8 @@
 # platform/stm32: Cortex-M4F bare-metal start-up, linker scripts, semihosting, firmware images.
-add_library(rvp_platform_stm32 STATIC startup.cpp semihosting.cpp assert_handler.cpp)
+add_library(rvp_platform_stm32 STATIC startup.cpp semihosting.cpp assert_handler.cpp
+  semihost_file.cpp semihost_block_device.cpp)
 target_include_directories(rvp_platform_stm32 PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rvp_platform_stm32 PUBLIC rvp_core PRIVATE rvp_warnings)
+target_link_libraries(rvp_platform_stm32 PUBLIC rvp_core rvp_storage PRIVATE rvp_warnings)
 
 set(RVP_M4_LD_DIR ${CMAKE_CURRENT_SOURCE_DIR}/ld CACHE INTERNAL "")
 set(RVP_M4_BOARDS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/boards CACHE INTERNAL "")
@@ -24,3 +25,5 @@ function(rvp_add_m4_program name)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS
     ${RVP_M4_BOARDS_DIR}/${P_BOARD}/memory.ld ${RVP_M4_LD_DIR}/sections.ld)
 endfunction()
+
+add_subdirectory(firmware)

@@ -7,13 +7,14 @@ namespace {
 constexpr uint32_t kSysExitExtended = 0x20;  // SYS_EXIT_EXTENDED: carries a full exit code
 constexpr uint32_t kAdpStoppedApplicationExit = 0x20026;
 
+}  // namespace
+
 uint32_t semihost_call(uint32_t op, const void* arg) noexcept {
   register uint32_t r0 __asm("r0") = op;
   register const void* r1 __asm("r1") = arg;
   __asm volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
   return r0;
 }
-}  // namespace
 
 void semihost_init_stdio() noexcept { initialise_monitor_handles(); }
 

@@ -13,6 +13,10 @@ namespace rvp::platform::stm32 {
 // Opens the newlib console handles on the host (rdimon). Called once by Reset_Handler.
 void semihost_init_stdio() noexcept;
 
+// One raw semihosting call: operation `op` (SYS_OPEN 0x01, SYS_CLOSE 0x02, SYS_WRITE 0x05,
+// SYS_READ 0x06, SYS_SEEK 0x0A, SYS_FLEN 0x0C, ...) with its parameter block; returns r0.
+uint32_t semihost_call(uint32_t op, const void* arg) noexcept;
+
 // Ends the QEMU session with `code` as the qemu-system-arm process exit status.
 [[noreturn]] void semihost_exit(int code) noexcept;
 

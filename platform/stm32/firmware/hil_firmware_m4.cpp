@@ -1,0 +1,177 @@
+// The Cortex-M4F firmware image in hardware-in-the-loop playback (QEMU mps2-an386, semihosting):
+//   SysTick ISR at 400 Hz (control context): next HIL frame from the prefetch queue -> its
+//     recorded commands -> CopterAutopilot::update -> AdaptiveLogger::tick -> LoggerRing.
+//   Thread mode (main loop): reads sensors.bin / hil_inputs.bin ahead into the queue
+//     (semihosting only here, never in the ISR), runs the LogWriter step of each finished tick
+//     into a LogStore on a SemihostBlockDevice (onboard.rvlog), sleeps in WFI.
+// Determinism: core/hil/hil_lockstep.hpp — the ISR skips a period until the writer has stepped
+// for the previous tick, so what is logged never depends on timing; the log equals the one
+// `rvplayer fly` wrote for the same run. Files are in the current directory of qemu-system-arm.
+// Exit code: 0 done; 1 bad input; 2 storage failure; 3 command stream inconsistent.
+// Prints (semihosting console) per-tick cost of autopilot and logger in processor clocks
+// (SysTick current-value deltas; under `-icount shift=0` one clock count = 40 instructions,
+// see the benchmark notes in platform/stm32/firmware/README.md).
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <new>
+
+#include "core/control/copter_autopilot.hpp"
+#include "core/hil/hil_feed.hpp"
+#include "core/hil/hil_lockstep.hpp"
+#include "core/hil/hil_vehicle.hpp"
+#include "core/logger/adaptive_logger.hpp"
+#include "core/logger/gap_record_encoder.hpp"
+#include "platform/hil/hil_log_setup.hpp"
+#include "platform/stm32/boards/mps2_an386/board.hpp"
+#include "platform/stm32/semihost_block_device.hpp"
+#include "platform/stm32/semihost_file.hpp"
+#include "platform/stm32/systick.hpp"
+
+namespace {
+
+using rvp::Status;
+using namespace rvp::core;
+using namespace rvp::platform::stm32;
+using Board = boards::Mps2An386;
+
+constexpr uint32_t kLoopHz = 400;
+constexpr uint32_t kMaxStoreBufferSectors = 8;
+using Feed = hil::HilFeed<32, 64>;
+
+// Cost statistics of the control ISR, in processor clocks (SysTick counts).
+struct CostStats {
+  uint64_t sum = 0;
+  uint32_t max = 0;
+  uint32_t n = 0;
+  void add(uint32_t c) noexcept {
+    sum += c;
+    n += 1u;
+    if (c > max) max = c;
+  }
+};
+
+// Everything the ISR touches, built in main() once the configuration is known.
+struct ControlContext {
+  Feed* feed;
+  hil::HilVehicle* vehicle;
+  hil::HilLockstep* lock;
+  CostStats autopilot_cost;
+  CostStats logger_cost;
+  uint32_t skipped_periods;  // writer not yet done with the previous tick
+  uint32_t starved_periods;  // no frame prefetched yet
+  Status command_status;
+};
+
+// Static storage (no heap): constant-initialised, so no constructors or atexit run for them.
+LoggerRing g_ring;
+hil::HilLockstep g_lock;
+std::atomic<ControlContext*> g_ctx{nullptr};
+
+void control_tick(ControlContext& c) noexcept {
+  if (!c.lock->may_tick()) {
+    ++c.skipped_periods;
+    return;
+  }
+  SensorFrame frame;
+  Status st = Status::kOk;
+  hil::HilVehicle& v = *c.vehicle;
+  if (!c.feed->pop_tick(&frame, [&v](const hil::HilCommand& cmd) noexcept { return v.apply(cmd); }, &st)) {
+    ++c.starved_periods;
+    return;
+  }
+  if (!ok(st) && ok(c.command_status)) c.command_status = st;
+  const uint32_t t0 = SysTick::current_value();
+  const ActuatorCommand u = v.autopilot_update(frame);
+  const uint32_t t1 = SysTick::current_value();
+  v.logger_tick(frame, u);
+  const uint32_t t2 = SysTick::current_value();
+  c.autopilot_cost.add(SysTick::elapsed(t0, t1));
+  c.logger_cost.add(SysTick::elapsed(t1, t2));
+  c.lock->ticked(frame.t_us);
+}
+
+int fail(const char* what, Status st, int code) {
+  std::printf("hil_firmware_m4: %s: %s\n", what, rvp::to_string(st));
+  return code;
+}
+
+void print_cost(const char* what, const CostStats& s) {
+  const uint32_t mean = s.n != 0u ? static_cast<uint32_t>(s.sum / s.n) : 0u;
+  std::printf("%s_clocks mean %lu max %lu ticks %lu\n", what, static_cast<unsigned long>(mean),
+              static_cast<unsigned long>(s.max), static_cast<unsigned long>(s.n));
+}
+
+}  // namespace
+
+extern "C" void SysTick_Handler(void) {
+  ControlContext* c = g_ctx.load(std::memory_order_acquire);
+  if (c != nullptr) control_tick(*c);
+}
+
+int main() {
+  SemihostFile sensors_file;
+  SemihostFile inputs_file;
+  if (!ok(sensors_file.open("sensors.bin", SemihostFile::Mode::kReadBinary))) return fail("sensors.bin", Status::kIoError, 1);
+  if (!ok(inputs_file.open("hil_inputs.bin", SemihostFile::Mode::kReadBinary))) return fail("hil_inputs.bin", Status::kIoError, 1);
+  static SemihostByteSource<4096> sensors_src(sensors_file);
+  static SemihostByteSource<1024> inputs_src(inputs_file);
+  hil::SensorStreamReader sensors(sensors_src);
+  hil::HilInputsReader inputs(inputs_src);
+  Status st = sensors.open();
+  if (!ok(st)) return fail("sensors.bin", st, 1);
+  st = inputs.open();
+  if (!ok(st)) return fail("hil_inputs.bin", st, 1);
+  if (sensors.header().vehicle != 1u || sensors.header().rate_hz != kLoopHz) {
+    return fail("sensors.bin: not a 400 Hz quad stream", Status::kUnsupported, 1);
+  }
+  const hil::HilConfig& cfg = inputs.config();
+
+  static SemihostBlockDevice dev;
+  st = dev.open("onboard.rvlog", cfg.medium.sectors, cfg.medium.preferred_write_sectors);
+  if (!ok(st)) return fail("onboard.rvlog", st, 2);
+  if (cfg.medium.store_buffer_sectors > kMaxStoreBufferSectors) return fail("store buffer", Status::kNoSpace, 2);
+  static uint8_t store_buffer[kMaxStoreBufferSectors * rvp::hal::BlockDevice::kSectorBytes];
+  static rvp::storage::LogStore store(dev, store_buffer, cfg.medium.store_buffer_sectors,
+                                      rvp::platform::hil::store_config(cfg.medium));
+  st = store.mount();
+  if (!ok(st)) return fail("mount", st, 2);
+
+  static CopterAutopilot autopilot;
+  static AdaptiveLogger logger(g_ring, cfg.model,
+                               rvp::platform::hil::logger_config(cfg, store.diagnostics().boot_id));
+  static hil::HilVehicle vehicle(autopilot, logger);
+  static hil::HilWriterClock writer_clock;
+  static rvp::storage::LogWriter<LoggerRing> writer(g_ring, store, writer_clock, &encode_gap_record, nullptr,
+                                                    rvp::platform::hil::writer_config(cfg.medium));
+  static Feed feed(sensors, inputs);
+  static ControlContext ctx{&feed, &vehicle, &g_lock, {}, {}, 0u, 0u, Status::kOk};
+
+  Status feed_st = feed.fill();
+  g_ctx.store(&ctx, std::memory_order_release);
+  SysTick::start(Board::kCoreClockHz / kLoopHz - 1u);
+  for (;;) {
+    if (feed_st == Status::kOk) feed_st = feed.fill();
+    if (feed_st != Status::kOk && feed_st != Status::kNotFound) break;
+    if (hil::hil_writer_poll(g_lock, writer_clock, writer)) continue;
+    if (feed.input_finished() && feed.frames_queued() == 0u && g_lock.may_tick()) break;
+    wait_for_interrupt();  // woken by the next SysTick at the latest
+  }
+  SysTick::stop();
+  g_ctx.store(nullptr, std::memory_order_release);
+  if (feed_st != Status::kOk && feed_st != Status::kNotFound) return fail("HIL input", feed_st, 1);
+  const Status flush_st = writer.flush();
+  dev.close();
+  if (!ok(ctx.command_status)) return fail("HIL commands", ctx.command_status, 3);
+  if (!ok(flush_st)) return fail("flush", flush_st, 2);
+
+  const auto ld = logger.diagnostics();
+  const auto wd = writer.diagnostics();
+  std::printf("hil_firmware_m4: ticks %lu records_stored %lu gaps %lu ring_drops_event %lu skipped_periods %lu starved_periods %lu\n",
+              static_cast<unsigned long>(ld.ticks), static_cast<unsigned long>(wd.records_stored),
+              static_cast<unsigned long>(wd.gaps_stored), static_cast<unsigned long>(ld.ring.lanes[1].dropped),
+              static_cast<unsigned long>(ctx.skipped_periods), static_cast<unsigned long>(ctx.starved_periods));
+  print_cost("autopilot", ctx.autopilot_cost);
+  print_cost("logger", ctx.logger_cost);
+  return 0;
+}
