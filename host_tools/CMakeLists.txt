@@ -1,3 +1,4 @@
 # host_tools/: the rvplayer CLI and its libraries (host only; may use anything below it).
 add_subdirectory(fieldsim)
+add_subdirectory(logfile)
 add_subdirectory(cli)

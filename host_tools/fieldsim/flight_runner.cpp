@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "host_tools/fieldsim/autopilot_port.hpp"
+#include "host_tools/fieldsim/flight_tap.hpp"
 #include "host_tools/fieldsim/obstacle_map.hpp"
 #include "host_tools/fieldsim/planned_path.hpp"
 #include "host_tools/fieldsim/quad_plant.hpp"
@@ -95,7 +96,8 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
 
   std::unique_ptr<AutopilotPort> ap = make_autopilot_port(sc.vehicle());
   AutopilotEventLog ap_log;
-  ap->set_event_sink(&ap_log);
+  EventTee event_tee(&ap_log, opt.tap);
+  ap->set_event_sink(&event_tee);
   const double rate = ap->rate_hz();
   const double dt = 1.0 / rate;
   res.rate_hz = rate;
@@ -294,7 +296,7 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
     }
     if (prog.complete) res.mission_complete = true;
 
-    if (observer != nullptr) {
+    if (observer != nullptr || opt.tap != nullptr) {
       TickRecord r;
       r.tick = tick;
       r.t_s = t;
@@ -307,7 +309,8 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
       r.armed = ap->armed();
       r.on_mission = on_mission;
       r.path_deviation_m = dev;
-      observer->on_tick(r);
+      if (observer != nullptr) observer->on_tick(r);
+      if (opt.tap != nullptr) opt.tap->on_tick(r);
     }
 
     Eigen::Vector3d f_ext = Eigen::Vector3d::Zero();

@@ -26,11 +26,14 @@
 
 namespace rvp::fieldsim {
 
+class FlightTap;  // flight_tap.hpp
+
 struct FlyOptions {
   std::optional<uint64_t> seed;      // overrides Scenario.seed
   std::set<int> disabled_events;     // indices into Scenario.event
   std::set<int> disabled_gusts;      // indices into Scenario.environment.gust
   std::function<void(double fraction, double t_s)> progress;  // called about every 1 %
+  FlightTap* tap = nullptr;          // the vehicle's passengers (on-board logger); not owned
 };
 
 struct TickRecord {
