@@ -1,4 +1,5 @@
 # host_tools/: the rvplayer CLI and its libraries (host only; may use anything below it).
 add_subdirectory(fieldsim)
 add_subdirectory(logfile)
+add_subdirectory(forensics)
 add_subdirectory(cli)

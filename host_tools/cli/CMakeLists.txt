@@ -5,5 +5,7 @@ add_executable(rvplayer
   command_registry.cpp
   fly_command.cpp
   eval_command.cpp
+  log_command.cpp
+  log_size_bench.cpp
 )
-target_link_libraries(rvplayer PRIVATE rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)
+target_link_libraries(rvplayer PRIVATE rvp_onboard_log rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)

@@ -7,9 +7,10 @@ namespace rvp::cli {
 
 const Command& fly_command();
 const Command& eval_command();
+const Command& log_command();
 
 const std::vector<const Command*>& commands() {
-  static const std::vector<const Command*> all = {&fly_command(), &eval_command()};
+  static const std::vector<const Command*> all = {&fly_command(), &eval_command(), &log_command()};
   return all;
 }
 

@@ -1,6 +1,7 @@
 // rvplayer fly: fly a scenario in the field simulator and write its ground truth.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include "host_tools/fieldsim/flight_recorder.hpp"
 #include "host_tools/fieldsim/flight_report.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/logfile/onboard_log_sink.hpp"
 
 namespace rvp::cli {
 namespace {
@@ -22,6 +25,10 @@ void fly_help(std::ostream& out) {
          "  events.csv     every discrete event (scenario and autopilot), with the malicious ground truth\n"
          "  accident.json  the genuine accident (kind, time, position) or \"accident\": false\n"
          "  sensors.bin    the sensor frames the autopilot read, for hardware-in-the-loop playback\n"
+         "  onboard.rvlog  with --model: the on-board log, written by the vehicle's own logger
+"
+         "                 (core/logger AdaptiveLogger -> LogWriter -> LogStore; `rvplayer log dump`)
+"
          "and prints a one-line outcome. The same scenario and seed give byte-identical files.\n\n"
          "options:\n"
          "  --out DIR            output directory (required)\n"
@@ -30,6 +37,8 @@ void fly_help(std::ostream& out) {
          "                       scenario_id column of events.csv); repeatable. Disturbances stay the\n"
          "                       same: this is the what-if re-flight.\n"
          "  --disable-gust N     remove environment gust N; repeatable\n"
+         "  --model FILE         identified model (`rvplayer sysid`, model.proto) for the on-board\n"
+         "                       adaptive logger; writes onboard.rvlog\n"
          "  --quiet              no progress, only the outcome line\n\n"
          "exit status: 0 flown (with or without accident), 1 bad scenario or I/O error, 2 usage error\n\n"
          "examples:\n"
@@ -41,6 +50,7 @@ int fly_run(const std::vector<std::string>& args) {
   std::string scenario_path;
   std::string out_dir;
   bool quiet = false;
+  std::string model_path;
   rvp::fieldsim::FlyOptions opt;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -53,6 +63,7 @@ int fly_run(const std::vector<std::string>& args) {
     else if (a == "--disable-event") opt.disabled_events.insert(parse_int(a, value()));
     else if (a == "--disable-gust") opt.disabled_gusts.insert(parse_int(a, value()));
     else if (a == "--quiet") quiet = true;
+    else if (a == "--model") model_path = value();
     else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option '" + a + "'"};
     else if (scenario_path.empty()) scenario_path = a;
     else throw UsageError{"only one SCENARIO, got a second: '" + a + "'"};
@@ -91,7 +102,30 @@ int fly_run(const std::vector<std::string>& args) {
       }
     };
   }
+  std::unique_ptr<rvp::logfile::OnboardLogSink> onboard;
+  if (!model_path.empty()) {
+    rvp::core::LoggerModel model;
+    try {
+      model = rvp::logfile::load_model_file(model_path);
+    } catch (const rvp::logfile::ModelFileError& e) {
+      std::cerr << "rvplayer fly: " << e.what() << "\nnothing written\n";
+      return kExitFailure;
+    }
+    if ((model.vehicle == rvp::core::pb::VehicleType::kQuad) != (sc.vehicle() == rvp::proto::VEHICLE_QUAD)) {
+      std::cerr << "rvplayer fly: " << model_path << " is a model for another vehicle type\nnothing written\n";
+      return kExitFailure;
+    }
+    rvp::core::AdaptiveLoggerConfig cfg;
+    cfg.loop_rate_hz = sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400u : 50u;
+    onboard = std::make_unique<rvp::logfile::OnboardLogSink>(
+        model, cfg, rvp::logfile::OnboardLogSink::sectors_for_flight(sc.duration_s(), cfg.loop_rate_hz));
+    opt.tap = onboard.get();
+  }
   const rvp::fieldsim::FlightResult r = rvp::fieldsim::fly_to_directory(sc, opt, out_dir);
+  if (onboard) {
+    onboard->finish();
+    onboard->write_file(out_dir + "/onboard.rvlog");
+  }
   if (opt.progress && tty) std::fprintf(stderr, "\r%40s\r", "");
   std::cout << rvp::fieldsim::outcome_line(r) << "\n";
   return kExitOk;

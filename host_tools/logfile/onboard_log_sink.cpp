@@ -1,5 +1,6 @@
 #include "host_tools/logfile/onboard_log_sink.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -35,7 +36,14 @@ OnboardLogSink::OnboardLogSink(const core::LoggerModel& model, const core::Adapt
 
 void OnboardLogSink::on_tick(const rvp::fieldsim::TickRecord& r) {
   const uint64_t t_us = r.frame->t_us;
-  logger_->tick(t_us, *r.frame, *r.estimate, *r.cmd);
+  if (timing_) {
+    const auto a = std::chrono::steady_clock::now();
+    logger_->tick(t_us, *r.frame, *r.estimate, *r.cmd);
+    const auto b = std::chrono::steady_clock::now();
+    tick_ns_.push_back(static_cast<uint32_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count()));
+  } else {
+    logger_->tick(t_us, *r.frame, *r.estimate, *r.cmd);
+  }
   clock_.set(t_us);
   (void)writer_->step();  // store errors are reported in the log's gap records
 }

@@ -53,6 +53,10 @@ class OnboardLogSink final : public rvp::fieldsim::FlightTap {
   const storage::LogWriterDiagnostics& writer_diagnostics() const { return writer_->diagnostics(); }
   storage::LogStoreDiagnostics store_diagnostics() const { return store_->diagnostics(); }
 
+  // Wall-clock cost of every logger.tick() call (ns), recorded when enabled (benchmarks only).
+  void enable_tick_timing(bool on) { timing_ = on; }
+  const std::vector<uint32_t>& tick_ns() const { return tick_ns_; }
+
   // A card large enough for duration_s at loop_rate_hz even at alpha = 1 all the time.
   static uint32_t sectors_for_flight(double duration_s, double loop_rate_hz);
 
@@ -66,6 +70,8 @@ class OnboardLogSink final : public rvp::fieldsim::FlightTap {
   SimClock clock_;
   std::unique_ptr<storage::LogWriter<core::LoggerRing>> writer_;
   bool finished_ = false;
+  bool timing_ = false;
+  std::vector<uint32_t> tick_ns_;
 };
 
 }  // namespace rvp::logfile

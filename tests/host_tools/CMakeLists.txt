@@ -1,2 +1,3 @@
 # tests for host_tools/ (host only).
 add_subdirectory(fieldsim)
+add_subdirectory(forensics)

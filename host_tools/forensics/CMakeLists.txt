@@ -1,0 +1,11 @@
+# host_tools/forensics: root-cause analysis (paper §IV): NSGA-II what-if search for non-spoofing
+# attacks, state computation graphs + gradual validation for spoofing, start-time analysis,
+# baselines. Host only.
+add_library(rvp_forensics STATIC
+  nsga2.cpp
+  root_cause_search.cpp
+)
+target_include_directories(rvp_forensics PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rvp_forensics PRIVATE rvp_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(rvp_forensics PUBLIC Threads::Threads)
