@@ -4,6 +4,7 @@
 add_library(rvp_forensics STATIC
   nsga2.cpp
   root_cause_search.cpp
+  start_time.cpp
 )
 target_include_directories(rvp_forensics PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rvp_forensics PRIVATE rvp_warnings)
