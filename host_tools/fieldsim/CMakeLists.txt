@@ -17,6 +17,7 @@ add_library(rvp_fieldsim STATIC
   flight_runner.cpp
   truth_trace_writer.cpp
   sensor_stream_writer.cpp
+  hil_inputs_writer.cpp
   flight_report.cpp
   flight_recorder.cpp
 )

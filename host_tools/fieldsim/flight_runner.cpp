@@ -95,6 +95,7 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
   const uint64_t seed = res.seed;
 
   std::unique_ptr<AutopilotPort> ap = make_autopilot_port(sc.vehicle());
+  if (opt.wrap_autopilot) ap = opt.wrap_autopilot(std::move(ap));
   AutopilotEventLog ap_log;
   EventTee event_tee(&ap_log, opt.tap);
   ap->set_event_sink(&event_tee);

@@ -1,3 +1,4 @@
 # tests for host_tools/ (host only).
 add_subdirectory(fieldsim)
+add_subdirectory(replay)
 add_subdirectory(forensics)

@@ -1,0 +1,301 @@
+#include "host_tools/replay/replayer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+#include "host_tools/fieldsim/autopilot_port.hpp"
+#include "host_tools/fieldsim/planned_path.hpp"
+#include "host_tools/fieldsim/truth_state.hpp"
+#include "host_tools/replay/controller_variant.hpp"
+#include "host_tools/replay/sensor_synthesiser.hpp"
+#include "host_tools/replay/virtual_vehicle.hpp"
+
+namespace rvp::replay {
+namespace {
+
+struct Scheduled {
+  const ReplayEvent* event;
+  int index;  // into input.events, -1 injected
+};
+
+uint64_t fnv(uint64_t h, const void* p, size_t n) {
+  const auto* b = static_cast<const uint8_t*>(p);
+  for (size_t i = 0; i < n; ++i) {
+    h ^= b[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+rvp::fieldsim::TruthState as_truth(const rvp::core::VehicleState& s, float ground_d_m) {
+  rvp::fieldsim::TruthState t;
+  t.pos_ned_m = Eigen::Vector3d(s.pos_ned_m[0], s.pos_ned_m[1], s.pos_ned_m[2]);
+  t.vel_ned_mps = Eigen::Vector3d(s.vel_ned_mps[0], s.vel_ned_mps[1], s.vel_ned_mps[2]);
+  t.att_body_to_ned = rvp::fieldsim::quat_from_euler(s.euler_rad[0], s.euler_rad[1], s.euler_rad[2]);
+  t.rates_body_radps = Eigen::Vector3d(s.rates_body_radps[0], s.rates_body_radps[1], s.rates_body_radps[2]);
+  t.height_agl_m = static_cast<double>(ground_d_m - s.pos_ned_m[2]);
+  return t;
+}
+
+// One replay: owns every piece of mutable state (nothing is shared between replays).
+class ReplayRun {
+ public:
+  ReplayRun(const ReplayInput& in, const ReplayPolicy& p, const ReplayOptions& o)
+      : in_(in),
+        p_(p),
+        o_(o),
+        rate_hz_(in.boot.loop_rate_hz),
+        dt_s_(1.0f / static_cast<float>(in.boot.loop_rate_hz)),
+        initial_(in.states.empty() ? rvp::core::VehicleState{} : in.states.front().state),
+        vehicle_(in, initial_),
+        synth_(in.synth, in.boot.loop_rate_hz, initial_.pos_ned_m[2]),
+        ap_(rvp::fieldsim::make_autopilot_port(in.boot.vehicle)),
+        path_(in.accident.planned_mission),
+        detector_(in.accident.definition, path_, static_cast<double>(in.boot.loop_rate_hz)),
+        variant_(make_controller_variant(p.controller_variant)) {
+    schedule_events();
+    held_raw_.frame.imu.accel_body_mps2[2] = -rvp::core::model::kGravityMps2;
+    recorded_t_end_us_ = in.accident.recorded_happened.value_or(false)
+                             ? static_cast<uint64_t>(std::llround(in.accident.recorded_t_s * 1e6))
+                             : in.t_end_us;
+  }
+
+  ReplayOutcome run();
+
+ private:
+  void schedule_events();
+  void start();
+  void apply_events(uint64_t t_us);
+  void apply(const Scheduled& s, uint64_t t_us);
+  void sync_states(uint64_t t_us);
+  rvp::core::SensorFrame sensors(uint64_t tick, uint64_t t_us);
+  const DisturbanceSample& disturbance(uint64_t t_us);
+  bool check_accident(double t_s);
+
+  const ReplayInput& in_;
+  const ReplayPolicy& p_;
+  const ReplayOptions& o_;
+  uint32_t rate_hz_;
+  float dt_s_;
+  rvp::core::VehicleState initial_;
+  VirtualVehicle vehicle_;
+  SensorSynthesiser synth_;
+  std::unique_ptr<rvp::fieldsim::AutopilotPort> ap_;
+  rvp::fieldsim::PlannedPath path_;
+  rvp::fieldsim::AccidentDetector detector_;
+  std::unique_ptr<ControllerVariant> variant_;
+  std::vector<Scheduled> schedule_;
+  size_t next_event_ = 0;
+  size_t next_state_ = 0;
+  uint64_t state_count_ = 0;
+  size_t next_dist_ = 0;
+  DisturbanceSample zero_dist_{};
+  size_t next_raw_ = 0;
+  RawSensorSample held_raw_{};
+  bool raw_fresh_ = false;
+  bool synced_now_ = false;
+  uint64_t recorded_t_end_us_ = 0;
+  TraceErrorAccumulator pre_acc_;
+  ReplayOutcome out_;
+};
+
+void ReplayRun::schedule_events() {
+  for (size_t i = 0; i < in_.events.size(); ++i) schedule_.push_back({&in_.events[i], static_cast<int>(i)});
+  for (const ReplayEvent& e : p_.injected_events) schedule_.push_back({&e, -1});
+  // Recorded before injected at equal times; recorded in log order.
+  std::stable_sort(schedule_.begin(), schedule_.end(),
+                   [](const Scheduled& a, const Scheduled& b) { return a.event->t_us < b.event->t_us; });
+}
+
+void ReplayRun::start() {
+  for (const auto& [name, value] : p_.thresholds) {
+    const rvp::Status st = ap_->set_param(name, value, 0);
+    out_.events.push_back({0, -1, "threshold " + name,
+                           st == rvp::Status::kOk ? "ok" : std::string("rejected: ") + rvp::to_string(st)});
+  }
+  if (variant_ != nullptr) {
+    auto value_of = [this](const char* name, float def) {
+      const auto it = p_.thresholds.find(name);
+      return it == p_.thresholds.end() ? def : it->second;
+    };
+    variant_->start(*ap_, value_of("FS_CRASH_ANGLE", 30.0f), value_of("FS_CRASH_TIME", 2.0f));
+  }
+}
+
+void ReplayRun::apply(const Scheduled& s, uint64_t t_us) {
+  const ReplayEvent& e = *s.event;
+  AppliedEvent a{t_us, s.index, describe(e), "ok"};
+  if (s.index >= 0 && p_.disabled_events.count(s.index) != 0) {
+    a.result = "disabled";
+    out_.events.push_back(a);
+    return;
+  }
+  rvp::Status st = rvp::Status::kOk;
+  switch (e.kind) {
+    case ReplayEventKind::kParamSet:
+      if (p_.thresholds.count(e.name) != 0) {
+        a.result = "overridden by policy";
+        out_.events.push_back(a);
+        return;
+      }
+      st = ap_->set_param(e.name, e.value, t_us);
+      if (st == rvp::Status::kOk && e.name == "GPS_DELAY_MS") synth_.set_gps_delay_s(e.value * 1e-3f);
+      break;
+    case ReplayEventKind::kModeChange: st = ap_->set_mode(e.name, t_us); break;
+    case ReplayEventKind::kArm: st = ap_->arm(e.value > 0.5f, t_us); break;
+    case ReplayEventKind::kMissionUpload: ap_->load_mission(e.mission, t_us); break;
+  }
+  if (st != rvp::Status::kOk) a.result = std::string("rejected: ") + rvp::to_string(st);
+  out_.events.push_back(a);
+}
+
+void ReplayRun::apply_events(uint64_t t_us) {
+  // Due at this tick: t_e <= t (events between ticks land on the next tick, as on the vehicle,
+  // whose control context handles a command at its next tick).
+  while (next_event_ < schedule_.size() && schedule_[next_event_].event->t_us <= t_us) {
+    apply(schedule_[next_event_++], t_us);
+  }
+}
+
+void ReplayRun::sync_states(uint64_t t_us) {
+  synced_now_ = false;
+  while (next_state_ < in_.states.size() && in_.states[next_state_].t_us <= t_us) {
+    const StateSample& rec = in_.states[next_state_++];
+    if (rec.t_us <= recorded_t_end_us_ && state_count_ > 0) pre_acc_.add(vehicle_.state(), rec.state);
+    if (p_.state_sync && state_count_ % static_cast<uint64_t>(p_.sync_every) == 0) {
+      vehicle_.sync(rec.state);
+      synced_now_ = true;
+    }
+    ++state_count_;
+  }
+}
+
+const DisturbanceSample& ReplayRun::disturbance(uint64_t t_us) {
+  while (next_dist_ < in_.disturbances.size() && in_.disturbances[next_dist_].t_us <= t_us) ++next_dist_;
+  if (!p_.disturbances || next_dist_ == 0) return zero_dist_;
+  return in_.disturbances[next_dist_ - 1];
+}
+
+rvp::core::SensorFrame ReplayRun::sensors(uint64_t tick, uint64_t t_us) {
+  rvp::core::SensorFrame f = synth_.synthesise(tick, t_us, vehicle_.state(), vehicle_.accel_ned_mps2());
+  raw_fresh_ = false;
+  while (next_raw_ < in_.raw_sensors.size() && in_.raw_sensors[next_raw_].t_us <= t_us) {
+    held_raw_ = in_.raw_sensors[next_raw_++];
+    raw_fresh_ = held_raw_.t_us == t_us;
+  }
+  const rvp::core::SensorFrame& r = held_raw_.frame;
+  const SensorSources& src = p_.sensors;
+  using S = SensorSource;
+  if (src.imu == S::kRecorded) f.imu = r.imu;
+  if (src.imu == S::kOff) {
+    f.imu = rvp::core::ImuSample{};
+    f.imu.accel_body_mps2[2] = -rvp::core::model::kGravityMps2;
+  }
+  if (src.gps == S::kRecorded) {
+    f.gps = r.gps;
+    f.gps.fresh = raw_fresh_ && held_raw_.has_gps && r.gps.fresh;
+  }
+  if (src.gps == S::kOff) {
+    f.gps.fresh = false;
+    f.gps.has_fix = false;
+    f.gps.num_sats = 0;
+  }
+  if (src.baro == S::kRecorded) {
+    f.baro = r.baro;
+    f.baro.fresh = raw_fresh_ && held_raw_.has_baro && r.baro.fresh;
+  }
+  if (src.baro == S::kOff) f.baro.fresh = false;
+  if (src.mag == S::kRecorded) {
+    f.mag = r.mag;
+    f.mag.fresh = raw_fresh_ && held_raw_.has_mag && r.mag.fresh;
+  }
+  if (src.mag == S::kOff) f.mag.fresh = false;
+  if (src.rangefinder == S::kRecorded) {
+    f.range = r.range;
+    f.range.fresh = raw_fresh_ && held_raw_.has_range && r.range.fresh;
+  }
+  if (src.rangefinder == S::kOff) {
+    f.range.fresh = false;
+    f.range.healthy = false;
+  }
+  return f;
+}
+
+bool ReplayRun::check_accident(double t_s) {
+  const rvp::fieldsim::TruthState truth = as_truth(vehicle_.state(), vehicle_.ground_d_m());
+  rvp::fieldsim::AccidentInputs a;
+  a.t_s = t_s;
+  a.truth = &truth;
+  a.crash = &vehicle_.crash();
+  a.on_mission = ap_->armed() && !ap_->progress().complete;
+  a.contact_obstacle = vehicle_.contact_obstacle();
+  a.contact_s = vehicle_.contact_s();
+  return detector_.update(a);
+}
+
+ReplayOutcome ReplayRun::run() {
+  out_.policy = to_string(p_);
+  out_.policy_hash = hash(p_);
+  const uint64_t t_stop_us = in_.t_end_us + static_cast<uint64_t>(std::llround(o_.extra_s * 1e6));
+  const uint64_t n_ticks = t_stop_us * rate_hz_ / 1000000ULL + 1;
+  out_.trace.reserve(static_cast<size_t>(n_ticks / std::max<uint32_t>(1, o_.trace_every) + 1));
+  uint64_t digest = 0xcbf29ce484222325ULL;
+  start();
+  uint64_t tick = 0;
+  for (; tick < n_ticks; ++tick) {
+    const uint64_t t_us = tick * 1000000ULL / rate_hz_;
+    apply_events(t_us);
+    sync_states(t_us);
+    const rvp::core::SensorFrame frame = sensors(tick, t_us);
+    const rvp::core::ActuatorCommand cmd = ap_->update(frame);
+    if (variant_ != nullptr) variant_->after_tick(*ap_, dt_s_, t_us);
+    ReplaySample s{t_us, vehicle_.state(), cmd, ap_->armed(), synced_now_};
+    digest = fnv(digest, &s.state, sizeof s.state);
+    digest = fnv(digest, &s.cmd, sizeof s.cmd);
+    if (tick % std::max<uint32_t>(1, o_.trace_every) == 0) out_.trace.push_back(s);
+    const double t_next_s = static_cast<double>(tick + 1) / static_cast<double>(rate_hz_);
+    // A disturbance record at t_d is the d^ of the step ending at t_d (core/logger
+    // DisturbanceObserver: from s(t_d - dt), u(t_d - dt)), so the step [t, t + dt) holds the
+    // latest record with t_d <= t + dt.
+    const uint64_t t_next_us = (tick + 1) * 1000000ULL / rate_hz_;
+    vehicle_.step(cmd, disturbance(t_next_us), dt_s_, t_next_s);
+    if (check_accident(t_next_s) && o_.stop_at_accident) {
+      ++tick;
+      break;
+    }
+  }
+  out_.ticks = tick;
+  out_.replayed_s = static_cast<double>(tick) / static_cast<double>(rate_hz_);
+  out_.digest = digest;
+  out_.accident = detector_.accident();
+  if (in_.accident.recorded_happened.has_value()) {
+    const bool rec = *in_.accident.recorded_happened;
+    bool same = out_.accident.happened == rec;
+    if (same && rec && !in_.accident.recorded_kind.empty()) {
+      const std::string& k = in_.accident.recorded_kind;
+      const bool rec_crash = k.rfind("crash", 0) == 0;
+      const bool rep_crash = out_.accident.kind.rfind("crash", 0) == 0;
+      same = rec_crash ? rep_crash : out_.accident.kind == k;
+    }
+    out_.reproduced = same;
+  }
+  out_.pre_accident = pre_acc_.finish();
+  out_.normal_matched = out_.pre_accident.samples == 0 ||
+                        (out_.pre_accident.mean_pos_m <= o_.match_pos_m &&
+                         out_.pre_accident.mean_att_deg <= o_.match_att_deg);
+  return out_;
+}
+
+}  // namespace
+
+ReplayOutcome replay(const ReplayInput& input, const ReplayPolicy& policy, const ReplayOptions& options) {
+  if (input.boot.loop_rate_hz == 0) throw std::invalid_argument("replay input: loop rate 0");
+  if (policy.sync_every < 1) throw std::invalid_argument("replay policy: sync_every must be >= 1");
+  ReplayRun run(input, policy, options);
+  return run.run();
+}
+
+}  // namespace rvp::replay

@@ -1,0 +1,49 @@
+// SensorSynthesiser: the sensor readings a noiseless vehicle in the replayed state would produce,
+// as the SensorFrame the autopilot reads (replay policy SensorSource::kSynthesised).
+//   IMU every tick: gyro = body rates; accel = specific force R^T (a_ned - g e_z) from the
+//   model's acceleration of the last step (disturbance included);
+//   GPS at gps_rate_hz: position and velocity delayed by the autopilot's GPS_DELAY_MS (the
+//   estimator compensates that latency, so undelayed GPS would bias it during manoeuvres);
+//   baro: altitude above the origin; mag: earth field rotated into the body; rangefinder:
+//   height above the ground along body z (quad only), unhealthy beyond range_max_m.
+// Host only. Complexity O(1) per tick; allocates at construction only.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/control/sensor_frame.hpp"
+#include "core/control/vehicle_state.hpp"
+#include "host_tools/replay/replay_input.hpp"
+
+namespace rvp::replay {
+
+class SensorSynthesiser {
+ public:
+  SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz, float ground_d_m);
+
+  void set_gps_delay_s(float delay_s);
+
+  // The frame for control tick `tick` (t_us) from the state at that tick and the NED
+  // acceleration acting on it. Ticks must be consecutive from 0.
+  rvp::core::SensorFrame synthesise(uint64_t tick, uint64_t t_us, const rvp::core::VehicleState& s,
+                                    const float accel_ned_mps2[3]);
+
+ private:
+  struct PosVel {
+    float pos[3];
+    float vel[3];
+  };
+  bool due(uint64_t tick, uint32_t rate_hz) const;
+
+  SynthConfig cfg_;
+  uint32_t loop_hz_;
+  float ground_d_m_;
+  std::vector<PosVel> history_;  // ring, one entry per tick
+  size_t delay_ticks_ = 0;
+  rvp::core::SensorFrame held_{};
+};
+
+// Body->NED rotation (row-major) of ZYX Euler angles, float.
+void dcm_from_euler(const float euler_rad[3], float dcm[3][3]);
+
+}  // namespace rvp::replay

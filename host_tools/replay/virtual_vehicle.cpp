@@ -1,0 +1,122 @@
+#include "host_tools/replay/virtual_vehicle.hpp"
+
+#include <cmath>
+
+#include "core/model/quad_model.hpp"
+#include "core/model/rover_model.hpp"
+#include "host_tools/fieldsim/quad_plant_params.hpp"
+#include "host_tools/fieldsim/rover_plant_params.hpp"
+
+namespace rvp::replay {
+
+VirtualVehicle::VirtualVehicle(const ReplayInput& input, const rvp::core::VehicleState& initial)
+    : quad_(input.quad()),
+      qc_(input.model.quad),
+      rc_(input.model.rover),
+      obstacles_(input.accident.obstacles),
+      s_(initial),
+      ground_d_m_(initial.pos_ned_m[2]) {
+  if (quad_) {
+    const rvp::fieldsim::QuadPlantParams p;
+    impact_mps_ = p.crash_impact_mps;
+    tilt_deg_ = p.crash_tilt_deg;
+    tilt_height_m_ = p.crash_tilt_height_m;
+    radius_m_ = p.collision_radius_m;
+  } else {
+    const rvp::fieldsim::RoverPlantParams p;
+    impact_mps_ = p.crash_impact_mps;
+    radius_m_ = p.body_radius_m;
+  }
+}
+
+void VirtualVehicle::latch(rvp::fieldsim::CrashKind kind, int obstacle, double t_s) {
+  if (crash_.crashed()) return;
+  crash_.kind = kind;
+  crash_.t_s = t_s;
+  crash_.pos_ned_m = Eigen::Vector3d(s_.pos_ned_m[0], s_.pos_ned_m[1], s_.pos_ned_m[2]);
+  crash_.speed_mps = Eigen::Vector3d(s_.vel_ned_mps[0], s_.vel_ned_mps[1], s_.vel_ned_mps[2]).norm();
+  crash_.obstacle = obstacle;
+}
+
+void VirtualVehicle::step(const rvp::core::ActuatorCommand& u, const DisturbanceSample& d, float dt_s,
+                          double t_s) {
+  const rvp::core::VehicleState before = s_;
+  // Explicit Euler on model + disturbance: the model's own step, then the disturbance's share of
+  // the velocity and rate increments (identical to adding d to the derivative).
+  rvp::core::VehicleState n = quad_ ? rvp::core::model::quad_step(qc_, s_, u, dt_s)
+                                    : rvp::core::model::rover_step(rc_, s_, u, dt_s);
+  for (int i = 0; i < 3; ++i) {
+    n.vel_ned_mps[i] += dt_s * d.lin_accel_ned_mps2[i];
+    n.rates_body_radps[i] += dt_s * d.ang_accel_body_radps2[i];
+  }
+  if (!quad_) {  // planar: the rover model owns N, E, yaw only
+    n.vel_ned_mps[2] = 0.0f;
+    n.rates_body_radps[0] = 0.0f;
+    n.rates_body_radps[1] = 0.0f;
+  }
+  for (int i = 0; i < 3; ++i) accel_ned_mps2_[i] = (n.vel_ned_mps[i] - s_.vel_ned_mps[i]) / dt_s;
+  s_ = n;
+  if (quad_) ground_contact(t_s);
+  obstacle_contact(before, dt_s, t_s);
+}
+
+void VirtualVehicle::ground_contact(double t_s) {
+  const float height_m = ground_d_m_ - s_.pos_ned_m[2];
+  if (!on_ground_) {
+    const double tilt_deg = std::acos(std::clamp(std::cos(static_cast<double>(s_.euler_rad[0])) *
+                                                     std::cos(static_cast<double>(s_.euler_rad[1])),
+                                                 -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+    if (tilt_deg > tilt_deg_ && static_cast<double>(height_m) < tilt_height_m_) latch(rvp::fieldsim::CrashKind::kTipOver, -1, t_s);
+  }
+  if (height_m > 0.0f || s_.vel_ned_mps[2] < 0.0f) {
+    if (height_m > 0.02f) on_ground_ = false;
+    return;
+  }
+  // Touching the ground while moving down.
+  if (!on_ground_ && static_cast<double>(s_.vel_ned_mps[2]) > impact_mps_) latch(rvp::fieldsim::CrashKind::kImpact, -1, t_s);
+  on_ground_ = true;
+  s_.pos_ned_m[2] = ground_d_m_;
+  for (int i = 0; i < 3; ++i) {
+    s_.vel_ned_mps[i] = 0.0f;
+    s_.rates_body_radps[i] = 0.0f;
+    accel_ned_mps2_[i] = 0.0f;
+  }
+  s_.euler_rad[0] = 0.0f;
+  s_.euler_rad[1] = 0.0f;
+}
+
+void VirtualVehicle::obstacle_contact(const rvp::core::VehicleState& before, float dt_s, double t_s) {
+  if (obstacles_.empty()) return;
+  const Eigen::Vector3d p(s_.pos_ned_m[0], s_.pos_ned_m[1], quad_ ? static_cast<double>(s_.pos_ned_m[2]) : -radius_m_);
+  const rvp::fieldsim::Contact c = obstacles_.query(p, radius_m_);
+  if (!c.touching) {
+    contact_obstacle_ = -1;
+    contact_s_ = 0.0;
+    return;
+  }
+  if (quad_) {
+    latch(rvp::fieldsim::CrashKind::kObstacle, c.obstacle, t_s);
+    return;
+  }
+  // Rover: a fast hit breaks it; a slow one pushes against the obstacle (held in place).
+  const double v_n = Eigen::Vector2d(s_.vel_ned_mps[0], s_.vel_ned_mps[1]).dot(c.normal_ned.head<2>());
+  if (contact_obstacle_ < 0 && -v_n > impact_mps_) latch(rvp::fieldsim::CrashKind::kObstacle, c.obstacle, t_s);
+  contact_s_ = contact_obstacle_ == c.obstacle ? contact_s_ + static_cast<double>(dt_s) : 0.0;
+  contact_obstacle_ = c.obstacle;
+  const float yaw = s_.euler_rad[2], rate = s_.rates_body_radps[2];
+  s_ = before;
+  s_.euler_rad[2] = yaw;
+  s_.rates_body_radps[2] = rate;
+  for (int i = 0; i < 3; ++i) {
+    s_.vel_ned_mps[i] = 0.0f;
+    accel_ned_mps2_[i] = 0.0f;
+  }
+}
+
+void VirtualVehicle::sync(const rvp::core::VehicleState& s) {
+  s_ = s;
+  const float height_m = ground_d_m_ - s_.pos_ned_m[2];
+  on_ground_ = quad_ && height_m < 0.02f && std::fabs(s_.vel_ned_mps[2]) < 0.1f;
+}
+
+}  // namespace rvp::replay

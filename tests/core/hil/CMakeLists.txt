@@ -1,0 +1,1 @@
+rvp_add_gtest(hil_stream_readers_test SOURCES hil_stream_readers_test.cpp LIBS rvp_core rvp_warnings)

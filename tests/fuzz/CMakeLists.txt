@@ -1,0 +1,12 @@
+# libFuzzer targets for every parser of outside bytes (DESIGN.md §6). Built only with
+# -DRVP_FUZZ=ON and clang (-fsanitize=fuzzer); run e.g. `./hil_streams_fuzz -max_total_time=60`.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "RVP_FUZZ needs clang (libFuzzer); fuzz targets skipped")
+  return()
+endif()
+
+# HIL playback input: sensors.bin + hil_inputs.bin (core/hil).
+add_executable(hil_streams_fuzz hil_streams_fuzz.cpp)
+target_link_libraries(hil_streams_fuzz PRIVATE rvp_core rvp_platform_linux)
+target_compile_options(hil_streams_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(hil_streams_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,0 +1,194 @@
+// Paper Algorithm 1 semantics of the replayer on synthetic inputs: events at their timestamps,
+// zero-order-hold disturbances, state synchronisation every K-th record, policies.
+#include "host_tools/replay/replayer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/host_tools/replay/synthetic_input.hpp"
+
+namespace rvp::replay {
+namespace {
+
+using testing::passive_rover_input;
+using testing::quad_mission_input;
+
+const ReplaySample& at(const ReplayOutcome& o, uint64_t t_us) {
+  for (const ReplaySample& s : o.trace) {
+    if (s.t_us == t_us) return s;
+  }
+  ADD_FAILURE() << "no trace sample at t_us " << t_us;
+  return o.trace.front();
+}
+
+const AppliedEvent* find_event(const ReplayOutcome& o, const std::string& what_prefix) {
+  for (const AppliedEvent& e : o.events) {
+    if (e.what.find(what_prefix) != std::string::npos) return &e;
+  }
+  return nullptr;
+}
+
+TEST(Replayer, AppliesEventsAtTheirTimestampTick) {
+  ReplayInput in = quad_mission_input(5.0);
+  in.events.push_back(ReplayEvent::param_set(3001100, "ATC_RAT_YAW_P", 0.2f));  // between ticks
+  const ReplayOutcome o = replay(in, ReplayPolicy{});
+  // Arm at exactly 1 s: disarmed on the tick before, armed on that tick.
+  EXPECT_FALSE(at(o, 997500).armed);
+  EXPECT_TRUE(at(o, 1000000).armed);
+  const AppliedEvent* arm = find_event(o, "arm 1");
+  ASSERT_NE(arm, nullptr);
+  EXPECT_EQ(arm->t_us, 1000000u);
+  EXPECT_EQ(arm->result, "ok");
+  const AppliedEvent* speed = find_event(o, "WPNAV_SPEED");
+  ASSERT_NE(speed, nullptr);
+  EXPECT_EQ(speed->t_us, 3000000u);
+  // 3.0011 s lies between the ticks at 3.0000 and 3.0025 s: applied at the next tick.
+  const AppliedEvent* yaw = find_event(o, "ATC_RAT_YAW_P");
+  ASSERT_NE(yaw, nullptr);
+  EXPECT_EQ(yaw->t_us, 3002500u);
+}
+
+TEST(Replayer, DisabledEventIsNotApplied) {
+  const ReplayInput in = quad_mission_input(3.0);
+  ReplayPolicy p;
+  p.disabled_events = {2};  // the arm command
+  const ReplayOutcome o = replay(in, p);
+  for (const ReplaySample& s : o.trace) ASSERT_FALSE(s.armed) << s.t_us;
+  const AppliedEvent* arm = find_event(o, "arm 1");
+  ASSERT_NE(arm, nullptr);
+  EXPECT_EQ(arm->result, "disabled");
+  EXPECT_EQ(arm->index, 2);
+}
+
+TEST(Replayer, ThresholdOverrideWinsOverRecordedSet) {
+  const ReplayInput in = quad_mission_input(5.0);
+  ReplayPolicy p;
+  p.thresholds["WPNAV_SPEED"] = 200.0f;
+  const ReplayOutcome o = replay(in, p);
+  const AppliedEvent* rec = find_event(o, "param_set WPNAV_SPEED");
+  ASSERT_NE(rec, nullptr);
+  EXPECT_EQ(rec->result, "overridden by policy");
+  const AppliedEvent* thr = find_event(o, "threshold WPNAV_SPEED");
+  ASSERT_NE(thr, nullptr);
+  EXPECT_EQ(thr->result, "ok");
+}
+
+ReplayInput rover_with_disturbance_steps() {
+  ReplayInput in = passive_rover_input(3.0);
+  DisturbanceSample d;
+  d.t_us = 1000000;
+  d.lin_accel_ned_mps2[0] = 1.0f;
+  in.disturbances.push_back(d);
+  d.t_us = 1500000;
+  d.lin_accel_ned_mps2[0] = 3.0f;
+  in.disturbances.push_back(d);
+  d.t_us = 2000000;
+  d.lin_accel_ned_mps2[0] = 0.0f;
+  in.disturbances.push_back(d);
+  return in;
+}
+
+TEST(Replayer, HoldsTheMostRecentDisturbance) {
+  const ReplayOutcome o = replay(rover_with_disturbance_steps(), ReplayPolicy{});
+  // 50 Hz. The record at t_d drives the steps ending in [t_d, next t_d): 25 steps of 1 m/s^2
+  // (ending 1.00 ... 1.48 s), then 25 steps of 3 m/s^2, then nothing.
+  EXPECT_FLOAT_EQ(at(o, 980000).state.vel_ned_mps[0], 0.0f);
+  EXPECT_NEAR(at(o, 1000000).state.vel_ned_mps[0], 0.02f, 1e-6f);
+  EXPECT_NEAR(at(o, 1480000).state.vel_ned_mps[0], 0.5f, 1e-5f);
+  EXPECT_NEAR(at(o, 1980000).state.vel_ned_mps[0], 2.0f, 1e-5f);
+  EXPECT_NEAR(at(o, 2000000).state.vel_ned_mps[0], 2.0f, 1e-5f);
+  EXPECT_NEAR(at(o, 3000000).state.vel_ned_mps[0], 2.0f, 1e-5f);
+  EXPECT_GT(at(o, 3000000).state.pos_ned_m[0], 2.0f);
+}
+
+TEST(Replayer, NoDisturbancePolicyRemovesThem) {
+  ReplayPolicy p;
+  p.disturbances = false;
+  const ReplayOutcome o = replay(rover_with_disturbance_steps(), p);
+  for (const ReplaySample& s : o.trace) ASSERT_EQ(s.state.vel_ned_mps[0], 0.0f) << s.t_us;
+}
+
+ReplayInput rover_with_state_records() {
+  ReplayInput in = passive_rover_input(3.0);
+  for (int k = 0; k <= 6; ++k) {
+    StateSample s;
+    s.t_us = static_cast<uint64_t>(k) * 500000u;
+    s.state.pos_ned_m[0] = 100.0f + static_cast<float>(k);
+    in.states.push_back(s);
+  }
+  return in;
+}
+
+TEST(Replayer, SynchronisesAtEveryKthStateRecord) {
+  const ReplayInput in = rover_with_state_records();
+  for (int k : {1, 3}) {
+    ReplayPolicy p;
+    p.sync_every = k;
+    const ReplayOutcome o = replay(in, p);
+    int synced = 0;
+    for (const ReplaySample& s : o.trace) synced += s.synced ? 1 : 0;
+    EXPECT_EQ(synced, k == 1 ? 7 : 3) << "K=" << k;
+    for (int r = 0; r <= 6; ++r) {
+      const ReplaySample& s = at(o, static_cast<uint64_t>(r) * 500000u);
+      const bool expect_sync = r % k == 0;
+      EXPECT_EQ(s.synced, expect_sync) << "K=" << k << " record " << r;
+      // Nothing moves the vehicle between records: it sits where the last sync put it.
+      const int last_synced = r - r % k;
+      EXPECT_EQ(s.state.pos_ned_m[0], 100.0f + static_cast<float>(last_synced)) << "K=" << k << " record " << r;
+    }
+    // Before each record the replay is compared with it: K=1 misses by 1 m each time.
+    if (k == 1) EXPECT_NEAR(o.pre_accident.mean_pos_m, 1.0, 1e-9);
+  }
+}
+
+TEST(Replayer, SyncOffNeverTouchesTheState) {
+  ReplayPolicy p;
+  p.state_sync = false;
+  const ReplayOutcome o = replay(rover_with_state_records(), p);
+  for (const ReplaySample& s : o.trace) {
+    ASSERT_FALSE(s.synced);
+    ASSERT_EQ(s.state.pos_ned_m[0], 100.0f);  // initial state = first record, then no motion
+  }
+}
+
+TEST(Replayer, StrongDownwardDisturbanceCrashesAndRemovingItDoesNot) {
+  ReplayInput in = quad_mission_input(12.0);
+  in.disturbances.clear();
+  DisturbanceSample d;
+  d.t_us = 8000000;
+  d.lin_accel_ned_mps2[2] = 25.0f;  // a violent downdraft beyond the thrust margin
+  in.disturbances.push_back(d);
+  in.accident.recorded_happened = true;
+  in.accident.recorded_kind = "crash:impact";
+  const ReplayOutcome vanilla = replay(in, ReplayPolicy{});
+  EXPECT_TRUE(vanilla.accident.happened);
+  EXPECT_EQ(vanilla.accident.kind, "crash:impact");
+  EXPECT_GT(vanilla.accident.t_s, 8.0);
+  ASSERT_TRUE(vanilla.reproduced.has_value());
+  EXPECT_TRUE(*vanilla.reproduced);
+  ReplayPolicy p;
+  p.disturbances = false;
+  const ReplayOutcome calm = replay(in, p);
+  EXPECT_FALSE(calm.accident.happened) << calm.accident.kind;
+  EXPECT_FALSE(*calm.reproduced);
+  // Without a crash the synthetic quad really flew: it climbed and went north.
+  const ReplaySample& last = calm.trace.back();
+  EXPECT_LT(last.state.pos_ned_m[2], -3.0f);
+  EXPECT_GT(last.state.pos_ned_m[0], 3.0f);
+}
+
+TEST(Replayer, RejectsBadInput) {
+  ReplayInput in = passive_rover_input(1.0);
+  ReplayPolicy p;
+  p.sync_every = 0;
+  EXPECT_THROW(replay(in, p), std::invalid_argument);
+  p.sync_every = 1;
+  p.controller_variant = "no_such_variant";
+  EXPECT_THROW(replay(in, p), std::invalid_argument);
+  in.boot.loop_rate_hz = 0;
+  EXPECT_THROW(replay(in, ReplayPolicy{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rvp::replay
