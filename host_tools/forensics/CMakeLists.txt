@@ -5,6 +5,8 @@ add_library(rvp_forensics STATIC
   nsga2.cpp
   root_cause_search.cpp
   start_time.cpp
+  state_computation_graph.cpp
+  gradual_validation.cpp
 )
 target_include_directories(rvp_forensics PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rvp_forensics PRIVATE rvp_warnings)
