@@ -1,9 +1,11 @@
 #include "host_tools/fieldsim/flight_recorder.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "host_tools/fieldsim/flight_report.hpp"
+#include "host_tools/fieldsim/hil_inputs_writer.hpp"
 #include "host_tools/fieldsim/sensor_stream_writer.hpp"
 #include "host_tools/fieldsim/truth_trace_writer.hpp"
 
@@ -40,7 +42,15 @@ FlightResult fly_to_directory(const rvp::proto::Scenario& sc, const FlyOptions& 
   TruthTraceWriter truth(truth_tmp);
   SensorStreamWriter sensors(sensors_tmp, static_cast<uint16_t>(sc.vehicle()), rate, seed);
   FanOut both(&truth, &sensors);
-  const FlightResult r = fly(sc, opt, &both);
+  const std::string hil_tmp = (dir / "hil_inputs.bin.partial").string();
+  std::optional<HilInputsWriter> hil;
+  FlyOptions fly_opt = opt;
+  if (opt.hil_config != nullptr) {
+    hil.emplace(hil_tmp, static_cast<uint16_t>(sc.vehicle()), rate, seed, *opt.hil_config);
+    fly_opt.wrap_autopilot = hil->wrapper();
+  }
+  const FlightResult r = fly(sc, fly_opt, &both);
+  if (hil) hil->close();
   truth.close();
   sensors.close();
   const std::string events_tmp = (dir / "events.csv.partial").string();
@@ -51,6 +61,7 @@ FlightResult fly_to_directory(const rvp::proto::Scenario& sc, const FlyOptions& 
   fs::rename(sensors_tmp, dir / "sensors.bin");
   fs::rename(events_tmp, dir / "events.csv");
   fs::rename(accident_tmp, dir / "accident.json");
+  if (hil) fs::rename(hil_tmp, dir / "hil_inputs.bin");
   return r;
 }
 

@@ -12,6 +12,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "core/control/sensor_frame.hpp"
 #include "core/control/vehicle_state.hpp"
+#include "core/hil/hil_config.hpp"
 #include "host_tools/fieldsim/accident_detector.hpp"
 #include "host_tools/fieldsim/flight_event.hpp"
 #include "host_tools/fieldsim/truth_state.hpp"
@@ -28,11 +30,18 @@ namespace rvp::fieldsim {
 
 class FlightTap;  // flight_tap.hpp
 
+class AutopilotPort;  // autopilot_port.hpp
+
 struct FlyOptions {
   std::optional<uint64_t> seed;      // overrides Scenario.seed
   std::set<int> disabled_events;     // indices into Scenario.event
   std::set<int> disabled_gusts;      // indices into Scenario.environment.gust
   std::function<void(double fraction, double t_s)> progress;  // called about every 1 %
+  // Replaces the autopilot port with a wrapper of it (HIL command recording, hil_inputs_writer.hpp).
+  std::function<std::unique_ptr<AutopilotPort>(std::unique_ptr<AutopilotPort>)> wrap_autopilot;
+  // When set, fly_to_directory also writes hil_inputs.bin with this configuration (the one the
+  // on-board log was written with). Not owned.
+  const rvp::core::hil::HilConfig* hil_config = nullptr;
   FlightTap* tap = nullptr;          // the vehicle's passengers (on-board logger); not owned
 };
 
