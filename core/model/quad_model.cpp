@@ -23,7 +23,8 @@ EulerTrig euler_trig(const VehicleState& s) noexcept {
 
 std::array<float, QuadCoefficients::kCount> QuadCoefficients::to_array() const noexcept {
   return {thrust_mps2,        drag_xy_per_s,    drag_z_per_s,          roll_accel_radps2,
-          pitch_accel_radps2, yaw_accel_radps2, rate_damping_rp_per_s, rate_damping_y_per_s};
+          pitch_accel_radps2, yaw_accel_radps2, rate_damping_rp_per_s, rate_damping_y_per_s,
+          thrust_expo,        motor_lag_s};
 }
 
 QuadCoefficients QuadCoefficients::from_array(const std::array<float, kCount>& a) noexcept {
@@ -36,16 +37,20 @@ QuadCoefficients QuadCoefficients::from_array(const std::array<float, kCount>& a
   c.yaw_accel_radps2 = a[5];
   c.rate_damping_rp_per_s = a[6];
   c.rate_damping_y_per_s = a[7];
+  c.thrust_expo = a[8];
+  c.motor_lag_s = a[9];
   return c;
 }
 
-QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u) noexcept {
+QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u,
+                               float thrust_expo) noexcept {
   const EulerTrig t = euler_trig(s);
   float sum_sq = 0.0f;
   QuadRegressors r{};
   for (int i = 0; i < 4; ++i) {
     const float m = math::constrain(u.motor[i], 0.0f, 1.0f);
-    const float m2 = m * m;
+    // (1 − e)·m + e·m²: exactly m² for e = 1 (0·m is +0), so the square-law model is unchanged.
+    const float m2 = (1.0f - thrust_expo) * m + thrust_expo * (m * m);
     sum_sq += m2;
     r.sum_roll += kQuadRollFactor[i] * m2;
     r.sum_pitch += kQuadPitchFactor[i] * m2;
@@ -64,7 +69,7 @@ QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u) 
 
 VehicleState quad_derivative(const QuadCoefficients& c, const VehicleState& s,
                              const ActuatorCommand& u) noexcept {
-  const QuadRegressors r = quad_regressors(s, u);
+  const QuadRegressors r = quad_regressors(s, u, c.thrust_expo);
   const EulerTrig t = euler_trig(s);
   VehicleState d{};
   for (int i = 0; i < 3; ++i) d.pos_ned_m[i] = s.vel_ned_mps[i];

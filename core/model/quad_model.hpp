@@ -3,11 +3,16 @@
 //   ṡ = F(s) + G(s)·u,   s = (p_ned, v_ned, φ θ ψ, p q r),  u = four normalised motor commands.
 //
 //   ṗ = v
-//   v̇ = g·e_z − R(φ,θ,ψ)·e_z · k_T·Σ uᵢ²  − D_xy·(vₙ, vₑ, 0) − D_z·(0, 0, v_d)
+//   v̇ = g·e_z − R(φ,θ,ψ)·e_z · k_T·Σ τ(uᵢ)  − D_xy·(vₙ, vₑ, 0) − D_z·(0, 0, v_d)
 //   (φ̇, θ̇, ψ̇) = W(φ, θ)·(p, q, r)                       (ZYX Euler kinematics)
-//   ṗ = k_roll ·Σ rollᵢ·uᵢ²  − c_rp·p
-//   q̇ = k_pitch·Σ pitchᵢ·uᵢ² − c_rp·q
-//   ṙ = k_yaw  ·Σ yawᵢ·uᵢ²   − c_y ·r
+//   ṗ = k_roll ·Σ rollᵢ·τ(uᵢ)  − c_rp·p
+//   q̇ = k_pitch·Σ pitchᵢ·τ(uᵢ) − c_rp·q
+//   ṙ = k_yaw  ·Σ yawᵢ·τ(uᵢ)   − c_y ·r
+//
+// with the thrust curve τ(u) = (1 − e)·u + e·u² (e = thrust_expo, ArduPilot's MOT_THST_EXPO
+// form; e = 1 is a pure square law). u is the motor command as the motors currently follow it:
+// the model is fed the output of CommandLag (command_lag.hpp) with motor_lag_s, not the raw
+// command — see command_lag.hpp for what the logger and the replayer must feed.
 //
 // It is deliberately simpler than the field simulator's plant (no motor lag, no battery sag, no
 // rotor-induced drag, no gyroscopic coupling, no ground): mismatch with the real vehicle shows up
@@ -40,11 +45,14 @@ struct QuadCoefficients {
   float yaw_accel_radps2 = 0.0f;     // k_yaw
   float rate_damping_rp_per_s = 0.0f;  // c_rp: roll/pitch rate damping
   float rate_damping_y_per_s = 0.0f;   // c_y: yaw rate damping
+  float thrust_expo = 1.0f;  // e of the thrust curve τ(u); 1 = square law (the default keeps u²)
+  float motor_lag_s = 0.0f;  // time constant of CommandLag on every motor (0 = one-tick delay only)
 
-  static constexpr std::size_t kCount = 8;
+  static constexpr std::size_t kCount = 10;
   static constexpr std::array<const char*, kCount> kNames = {
-      "thrust_mps2", "drag_xy_per_s", "drag_z_per_s", "roll_accel_radps2",
-      "pitch_accel_radps2", "yaw_accel_radps2", "rate_damping_rp_per_s", "rate_damping_y_per_s"};
+      "thrust_mps2",        "drag_xy_per_s",    "drag_z_per_s",          "roll_accel_radps2",
+      "pitch_accel_radps2", "yaw_accel_radps2", "rate_damping_rp_per_s", "rate_damping_y_per_s",
+      "thrust_expo",        "motor_lag_s"};
   std::array<float, kCount> to_array() const noexcept;
   static QuadCoefficients from_array(const std::array<float, kCount>& a) noexcept;
 };
@@ -59,12 +67,15 @@ inline constexpr float kGravityMps2 = 9.80665f;
 // coefficients to measured accelerations with these, and the model evaluates through them, so
 // the two can never disagree.
 struct QuadRegressors {
-  float thrust_ned[3];  // −R·e_z·Σuᵢ²  (multiplies k_T)
-  float sum_roll;       // Σ rollᵢ·uᵢ²
+  float thrust_ned[3];  // −R·e_z·Σ τ(uᵢ)  (multiplies k_T)
+  float sum_roll;       // Σ rollᵢ·τ(uᵢ)
   float sum_pitch;
   float sum_yaw;
 };
-QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u) noexcept;
+// thrust_expo is the e of τ(u); the regressors are linear in τ, so those of e are exactly
+// (1 − e)·regressors(0) + e·regressors(1) — what sysid uses to fit e by linear least squares.
+QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u,
+                               float thrust_expo = 1.0f) noexcept;
 
 // ṡ (stored in a VehicleState: pos_ned_m holds ṗ, vel holds v̇, euler holds Euler rates, rates
 // holds body angular accelerations). Pitch is clamped to ±89° in the kinematics so the Euler

@@ -6,8 +6,8 @@
 namespace rvp::core::model {
 
 std::array<float, RoverCoefficients::kCount> RoverCoefficients::to_array() const noexcept {
-  return {throttle_accel_mps2, drag_per_s, lateral_damping_per_s, steer_yaw_accel_radpm,
-          yaw_damping_per_s};
+  return {throttle_accel_mps2, drag_per_s,     lateral_damping_per_s, steer_yaw_accel_radpm,
+          yaw_damping_per_s,   throttle_lag_s, steer_lag_s};
 }
 
 RoverCoefficients RoverCoefficients::from_array(const std::array<float, kCount>& a) noexcept {
@@ -17,6 +17,8 @@ RoverCoefficients RoverCoefficients::from_array(const std::array<float, kCount>&
   c.lateral_damping_per_s = a[2];
   c.steer_yaw_accel_radpm = a[3];
   c.yaw_damping_per_s = a[4];
+  c.throttle_lag_s = a[5];
+  c.steer_lag_s = a[6];
   return c;
 }
 

@@ -8,7 +8,8 @@
 //
 // and the NED velocity derivative follows from rotating the body accelerations and adding the
 // frame-rotation terms. Simpler than the field simulator's plant on purpose (no tyre slip model,
-// no steering lag or limits, no rolling-friction sign term).
+// no steering rate limit, no rolling-friction sign term). Throttle and steering are fed through
+// CommandLag (command_lag.hpp) with throttle_lag_s / steer_lag_s, not raw.
 //
 // float32 only, no libm, -ffp-contract=off: bit-identical on every target.
 // Complexity O(1) per call / Allocates no / Callable from the control context.
@@ -28,11 +29,13 @@ struct RoverCoefficients {
   float lateral_damping_per_s = 0.0f;  // c_l
   float steer_yaw_accel_radpm = 0.0f;  // k_str: rad/s² per (m/s of forward speed · unit steering)
   float yaw_damping_per_s = 0.0f;      // c_r
+  float throttle_lag_s = 0.0f;  // CommandLag time constant of motor[0] (0 = one-tick delay only)
+  float steer_lag_s = 0.0f;     // CommandLag time constant of motor[1]
 
-  static constexpr std::size_t kCount = 5;
+  static constexpr std::size_t kCount = 7;
   static constexpr std::array<const char*, kCount> kNames = {
-      "throttle_accel_mps2", "drag_per_s", "lateral_damping_per_s", "steer_yaw_accel_radpm",
-      "yaw_damping_per_s"};
+      "throttle_accel_mps2", "drag_per_s",     "lateral_damping_per_s", "steer_yaw_accel_radpm",
+      "yaw_damping_per_s",   "throttle_lag_s", "steer_lag_s"};
   std::array<float, kCount> to_array() const noexcept;
   static RoverCoefficients from_array(const std::array<float, kCount>& a) noexcept;
 };

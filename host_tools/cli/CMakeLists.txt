@@ -7,5 +7,7 @@ add_executable(rvplayer
   eval_command.cpp
   log_command.cpp
   log_size_bench.cpp
+  sysid_command.cpp
+  profile_command.cpp
 )
-target_link_libraries(rvplayer PRIVATE rvp_onboard_log rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)
+target_link_libraries(rvplayer PRIVATE rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)

@@ -8,9 +8,12 @@ namespace rvp::cli {
 const Command& fly_command();
 const Command& eval_command();
 const Command& log_command();
+const Command& sysid_command();
+const Command& profile_command();
 
 const std::vector<const Command*>& commands() {
-  static const std::vector<const Command*> all = {&fly_command(), &eval_command(), &log_command()};
+  static const std::vector<const Command*> all = {&fly_command(), &eval_command(), &log_command(), &sysid_command(),
+                                                  &profile_command()};
   return all;
 }
 

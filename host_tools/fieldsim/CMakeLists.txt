@@ -16,6 +16,7 @@ add_library(rvp_fieldsim STATIC
   flight_event.cpp
   flight_runner.cpp
   truth_trace_writer.cpp
+  profile_trace_writer.cpp
   sensor_stream_writer.cpp
   hil_inputs_writer.cpp
   flight_report.cpp

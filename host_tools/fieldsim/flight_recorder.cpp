@@ -6,6 +6,7 @@
 
 #include "host_tools/fieldsim/flight_report.hpp"
 #include "host_tools/fieldsim/hil_inputs_writer.hpp"
+#include "host_tools/fieldsim/profile_trace_writer.hpp"
 #include "host_tools/fieldsim/sensor_stream_writer.hpp"
 #include "host_tools/fieldsim/truth_trace_writer.hpp"
 
@@ -14,15 +15,17 @@ namespace {
 
 class FanOut final : public FlightObserver {
  public:
-  FanOut(FlightObserver* a, FlightObserver* b) : a_(a), b_(b) {}
+  FanOut(FlightObserver* a, FlightObserver* b, FlightObserver* c = nullptr) : a_(a), b_(b), c_(c) {}
   void on_tick(const TickRecord& r) override {
     a_->on_tick(r);
     b_->on_tick(r);
+    if (c_ != nullptr) c_->on_tick(r);
   }
 
  private:
   FlightObserver* a_;
   FlightObserver* b_;
+  FlightObserver* c_;
 };
 
 }  // namespace
@@ -41,7 +44,10 @@ FlightResult fly_to_directory(const rvp::proto::Scenario& sc, const FlyOptions& 
 
   TruthTraceWriter truth(truth_tmp);
   SensorStreamWriter sensors(sensors_tmp, static_cast<uint16_t>(sc.vehicle()), rate, seed);
-  FanOut both(&truth, &sensors);
+  const std::string profile_tmp = (dir / "profile.csv.partial").string();
+  std::optional<ProfileTraceWriter> profile;
+  if (opt.profile_trace) profile.emplace(profile_tmp, sc.vehicle(), rate, seed, sc.name());
+  FanOut both(&truth, &sensors, profile ? &*profile : nullptr);
   const std::string hil_tmp = (dir / "hil_inputs.bin.partial").string();
   std::optional<HilInputsWriter> hil;
   FlyOptions fly_opt = opt;
@@ -53,6 +59,7 @@ FlightResult fly_to_directory(const rvp::proto::Scenario& sc, const FlyOptions& 
   if (hil) hil->close();
   truth.close();
   sensors.close();
+  if (profile) profile->close();
   const std::string events_tmp = (dir / "events.csv.partial").string();
   const std::string accident_tmp = (dir / "accident.json.partial").string();
   write_events_csv(r, events_tmp);
@@ -62,6 +69,7 @@ FlightResult fly_to_directory(const rvp::proto::Scenario& sc, const FlyOptions& 
   fs::rename(events_tmp, dir / "events.csv");
   fs::rename(accident_tmp, dir / "accident.json");
   if (hil) fs::rename(hil_tmp, dir / "hil_inputs.bin");
+  if (profile) fs::rename(profile_tmp, dir / "profile.csv");
   return r;
 }
 

@@ -37,6 +37,7 @@ struct FlyOptions {
   std::set<int> disabled_events;     // indices into Scenario.event
   std::set<int> disabled_gusts;      // indices into Scenario.environment.gust
   std::function<void(double fraction, double t_s)> progress;  // called about every 1 %
+  bool profile_trace = false;        // fly_to_directory also writes profile.csv (sysid input)
   // Replaces the autopilot port with a wrapper of it (HIL command recording, hil_inputs_writer.hpp).
   std::function<std::unique_ptr<AutopilotPort>(std::unique_ptr<AutopilotPort>)> wrap_autopilot;
   // When set, fly_to_directory also writes hil_inputs.bin with this configuration (the one the

@@ -2,3 +2,4 @@
 add_subdirectory(fieldsim)
 add_subdirectory(replay)
 add_subdirectory(forensics)
+add_subdirectory(sysid)
