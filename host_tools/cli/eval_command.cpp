@@ -1,5 +1,9 @@
 // rvplayer eval: benchmarks and long evaluations (not tests). Sub-benchmarks:
-//   sim-speed  quad at 400 Hz: simulated seconds per wall-clock second on one core.
+//   sim-speed  quad at 400 Hz: simulated seconds per second of this thread's CPU time (one core),
+//              with the wall-clock ratio alongside (on a loaded machine wall time includes waiting
+//              for a core, which says nothing about the simulator).
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +17,12 @@
 
 namespace rvp::cli {
 namespace {
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // A 400 Hz quad flying the square mission in light turbulence, 120 s: the default workload.
 constexpr const char* kSpeedScenario = R"(
@@ -36,7 +46,7 @@ void eval_help(std::ostream& out) {
          "Benchmarks (not tests; timings depend on the machine).\n"
          "  sim-speed   flies a 400 Hz quad scenario (default: built-in 120 s square mission in light\n"
          "              wind) N times (default 5) on one core without writing outputs, and reports\n"
-         "              simulated seconds per wall-clock second for each run and the median.\n"
+         "              simulated seconds per CPU second (and per wall second) for each run, medians.\n"
          "              Goal: >= 1000x real time.\n\n"
          "example: rvplayer eval sim-speed --runs 7\n";
 }
@@ -58,26 +68,31 @@ int eval_run(const std::vector<std::string>& args) {
   const rvp::proto::Scenario sc = file.empty()
                                       ? rvp::fieldsim::parse_scenario_text(kSpeedScenario, "<built-in sim-speed>")
                                       : rvp::fieldsim::load_scenario_file(file);
-  std::vector<double> ratios;
+  std::vector<double> ratios, wall_ratios;
   for (int i = 0; i < runs; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_s();
     const rvp::fieldsim::FlightResult r = rvp::fieldsim::fly(sc, rvp::fieldsim::FlyOptions{});
+    const double cpu = thread_cpu_s() - c0;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double ratio = r.flown_s / wall;
-    ratios.push_back(ratio);
-    std::printf("run %d: %.1f simulated s in %.3f wall s = %.0fx real time%s\n", i + 1, r.flown_s, wall,
-                ratio, r.accident.happened ? " (ended by accident)" : "");
+    ratios.push_back(r.flown_s / cpu);
+    wall_ratios.push_back(r.flown_s / wall);
+    std::printf("run %d: %.1f simulated s in %.3f CPU s = %.0fx real time (wall %.3f s = %.0fx)%s\n", i + 1,
+                r.flown_s, cpu, r.flown_s / cpu, wall, r.flown_s / wall,
+                r.accident.happened ? " (ended by accident)" : "");
   }
   std::sort(ratios.begin(), ratios.end());
-  std::printf("sim-speed median: %.0fx real time (%s, %.0f Hz, %d runs)\n", ratios[ratios.size() / 2],
-              sc.name().c_str(), sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400.0 : 50.0, runs);
+  std::sort(wall_ratios.begin(), wall_ratios.end());
+  std::printf("sim-speed median: %.0fx real time on one core (CPU time; wall-clock median %.0fx) (%s, %.0f Hz, %d runs)\n",
+              ratios[ratios.size() / 2], wall_ratios[wall_ratios.size() / 2], sc.name().c_str(),
+              sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400.0 : 50.0, runs);
   return kExitOk;
 }
 
 }  // namespace
 
 const Command& eval_command() {
-  static const Command c{"eval", "benchmarks: sim-speed (simulated s per wall s)", eval_help, eval_run};
+  static const Command c{"eval", "benchmarks: sim-speed (simulated s per CPU s on one core)", eval_help, eval_run};
   return c;
 }
 

@@ -39,11 +39,20 @@ class NoiseStream {
   }
 
   // Standard normal for sample `index`, sub-channel `ch` (Box-Muller on two uniforms).
-  double gaussian(uint64_t index, uint32_t ch = 0) const noexcept {
-    const double u1 = uniform(index, 2U * ch);
-    const double u2 = uniform(index, 2U * ch + 1U);
+  double gaussian(uint64_t index, uint32_t ch = 0) const noexcept { return gaussian_pair(index, ch).a; }
+
+  // Two independent standard normals for sample `index`, channel pair `pair` (both Box-Muller
+  // outputs of uniforms 2*pair, 2*pair+1; .a equals gaussian(index, pair)). Half the cost of two
+  // gaussian() calls: callers with several axes per sample draw pairs (the simulator's hot path).
+  struct Pair {
+    double a, b;
+  };
+  Pair gaussian_pair(uint64_t index, uint32_t pair) const noexcept {
+    const double u1 = uniform(index, 2U * pair);
+    const double u2 = uniform(index, 2U * pair + 1U);
     const double r = std::sqrt(-2.0 * std::log(1.0 - u1));
-    return r * std::cos(6.283185307179586 * u2);
+    const double th = 6.283185307179586 * u2;
+    return Pair{r * std::cos(th), r * std::sin(th)};
   }
 
  private:

@@ -38,6 +38,7 @@ QuadPlant::QuadPlant(const QuadPlantParams& params) : p_(params) {
   thrust_full_n_ = p_.mass_kg * kGravityMps2 / 4.0 / thrust_fraction(p_.hover_throttle);
   gear_k_npm_ = p_.mass_kg * kGravityMps2 / (4.0 * p_.gear_compression_m);
   gear_c_nspm_ = 2.0 * 0.7 * std::sqrt(gear_k_npm_ * p_.mass_kg / 4.0);
+  cos_crash_tilt_ = std::cos(p_.crash_tilt_deg * kPi / 180.0);
   reset_on_ground(0.0);
 }
 
@@ -102,6 +103,11 @@ void QuadPlant::substep(double h, const std::array<double, 4>& cmd, const Eigen:
   const double v_ratio = battery_v_ / p_.battery_ref_v;
 
   // Motors.
+  if (std::fabs(h - lag_h_s_) > 1e-15) {
+    lag_h_s_ = h;
+    lag_up_ = 1.0 - std::exp(-h / p_.motor_tau_up_s);
+    lag_down_ = 1.0 - std::exp(-h / p_.motor_tau_down_s);
+  }
   Eigen::Vector3d force_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_body = Eigen::Vector3d::Zero();
   double current = 0.0;
@@ -109,9 +115,9 @@ void QuadPlant::substep(double h, const std::array<double, 4>& cmd, const Eigen:
   double rotor_momentum_z = 0.0;
   for (size_t m = 0; m < 4; ++m) {
     const double target = p_.rotor_max_radps * std::sqrt(thrust_fraction(cmd[m])) * v_ratio;
-    const double tau = target > rotor_radps_[m] ? p_.motor_tau_up_s : p_.motor_tau_down_s;
+    const double lag = target > rotor_radps_[m] ? lag_up_ : lag_down_;
     const double prev = rotor_radps_[m];
-    rotor_radps_[m] = prev + (target - prev) * (1.0 - std::exp(-h / tau));
+    rotor_radps_[m] = prev + (target - prev) * lag;
     const double spin_accel = (rotor_radps_[m] - prev) / h;
     const double ratio = rotor_radps_[m] / p_.rotor_max_radps;
     const double thrust = thrust_full_n_ * ratio * ratio;
@@ -190,9 +196,10 @@ void QuadPlant::substep(double h, const std::array<double, 4>& cmd, const Eigen:
   state_.height_agl_m = -state_.pos_ned_m.z();
   t_s_ += h;
 
-  const Eigen::Matrix3d r_new = state_.att_body_to_ned.toRotationMatrix();
-  const double tilt_deg = std::acos(std::clamp(r_new(2, 2), -1.0, 1.0)) * 180.0 / kPi;
-  if (tilt_deg > p_.crash_tilt_deg && state_.height_agl_m < p_.crash_tilt_height_m) {
+  // Tilt beyond crash_tilt_deg <=> the body z axis' down component below its cosine.
+  const Eigen::Quaterniond& q = state_.att_body_to_ned;
+  const double r22 = 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y());
+  if (r22 < cos_crash_tilt_ && state_.height_agl_m < p_.crash_tilt_height_m) {
     latch_crash(CrashKind::kTipOver, -1);
   }
 }

@@ -62,6 +62,11 @@ class QuadPlant {
   double charge_used_ah_ = 0.0;
   double current_a_ = 0.0;
   double t_s_ = 0.0;
+  // Motor-lag factors 1 - exp(-h / tau) for the last sub-step length (recomputed when h changes).
+  double lag_h_s_ = -1.0;
+  double lag_up_ = 0.0;
+  double lag_down_ = 0.0;
+  double cos_crash_tilt_ = 0.0;  // cos(crash_tilt_deg): the tilt test without an acos per step
 };
 
 }  // namespace rvp::fieldsim

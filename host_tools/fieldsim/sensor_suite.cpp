@@ -8,6 +8,8 @@ namespace {
 
 float f32(double v) { return static_cast<float>(v); }
 
+constexpr uint32_t kBiasWalkHz = 50;
+
 bool is_due(uint64_t tick, uint32_t control_hz, uint32_t sensor_hz) {
   // Sample k of a sensor at rate f falls on the first tick at or after k / f.
   if (sensor_hz >= control_hz) return true;
@@ -41,7 +43,6 @@ SensorSuite::SensorSuite(const SensorConfig& config, uint64_t seed)
 
 rvp::core::SensorFrame SensorSuite::sample(uint64_t tick, const TruthState& truth) {
   using rvp::core::SensorFrame;
-  const double dt = 1.0 / cfg_.control_rate_hz;
   SensorFrame f = held_;
   f.t_us = tick * 1000000ULL / cfg_.control_rate_hz;
   f.gps.fresh = false;
@@ -49,16 +50,32 @@ rvp::core::SensorFrame SensorSuite::sample(uint64_t tick, const TruthState& trut
   f.mag.fresh = false;
   f.range.fresh = false;
 
-  // IMU: every tick.
-  const double sq = std::sqrt(dt);
+  // IMU: every tick. Three normal pairs cover the six white-noise axes.
+  const NoiseStream::Pair g01 = gyro_n_.gaussian_pair(tick, 0);
+  const NoiseStream::Pair g2a0 = gyro_n_.gaussian_pair(tick, 1);  // gyro z, accel x
+  const NoiseStream::Pair a12 = accel_n_.gaussian_pair(tick, 0);
+  const double gyro_w[3] = {g01.a, g01.b, g2a0.a};
+  const double accel_w[3] = {g2a0.b, a12.a, a12.b};
+  // Bias random walks advance at kBiasWalkHz (steps of sigma * sqrt(1 / kBiasWalkHz)): the same
+  // drift statistics as a per-tick walk, at a fraction of the draws.
+  if (is_due(tick, cfg_.control_rate_hz, kBiasWalkHz)) {
+    const uint64_t k = bias_index_++;
+    const double sq = std::sqrt(1.0 / std::min<double>(kBiasWalkHz, cfg_.control_rate_hz));
+    const NoiseStream::Pair b0 = gyro_n_.gaussian_pair(k, 8);
+    const NoiseStream::Pair b1 = gyro_n_.gaussian_pair(k, 9);
+    const NoiseStream::Pair b2 = accel_n_.gaussian_pair(k, 8);
+    const double gb[3] = {b0.a, b0.b, b1.a};
+    const double ab[3] = {b1.b, b2.a, b2.b};
+    for (int i = 0; i < 3; ++i) {
+      gyro_bias_[i] += cfg_.gyro_bias_walk * sq * gb[i];
+      accel_bias_[i] += cfg_.accel_bias_walk * sq * ab[i];
+    }
+  }
   for (uint32_t i = 0; i < 3; ++i) {
-    gyro_bias_[i] += cfg_.gyro_bias_walk * sq * gyro_n_.gaussian(tick, 3U + i);
-    accel_bias_[i] += cfg_.accel_bias_walk * sq * accel_n_.gaussian(tick, 3U + i);
     const auto ii = static_cast<Eigen::Index>(i);
-    f.imu.gyro_body_radps[i] = f32(truth.rates_body_radps[ii] + gyro_bias_[ii] +
-                                   cfg_.gyro_noise_radps * gyro_n_.gaussian(tick, i));
+    f.imu.gyro_body_radps[i] = f32(truth.rates_body_radps[ii] + gyro_bias_[ii] + cfg_.gyro_noise_radps * gyro_w[i]);
     f.imu.accel_body_mps2[i] = f32(truth.specific_force_body_mps2[ii] + accel_bias_[ii] +
-                                   cfg_.accel_noise_mps2 * accel_n_.gaussian(tick, i));
+                                   cfg_.accel_noise_mps2 * accel_w[i]);
   }
 
   // Truth history for the GPS latency.

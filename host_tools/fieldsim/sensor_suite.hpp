@@ -75,6 +75,7 @@ class SensorSuite {
   double baro_drift_m_ = 0.0;
   std::vector<HistoryEntry> history_;  // ring of recent truth, one entry per tick
   uint64_t gps_index_ = 0;
+  uint64_t bias_index_ = 0;
   uint64_t baro_index_ = 0;
   rvp::core::SensorFrame held_{};
 };

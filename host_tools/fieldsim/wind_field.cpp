@@ -53,10 +53,9 @@ Eigen::Vector3d WindField::sample(double t_s) {
     const auto target = static_cast<uint64_t>(std::max(0.0, std::floor(t_s / kTurbDt + 1e-9)));
     while (turb_index_ < target) {
       ++turb_index_;
-      for (int i = 0; i < 3; ++i) {
-        turb_state_[i] = turb_a_[i] * turb_state_[i] +
-                         turb_b_[i] * noise_.gaussian(turb_index_, static_cast<uint32_t>(i));
-      }
+      const NoiseStream::Pair xy = noise_.gaussian_pair(turb_index_, 0);
+      const double n[3] = {xy.a, xy.b, noise_.gaussian(turb_index_, 1)};
+      for (int i = 0; i < 3; ++i) turb_state_[i] = turb_a_[i] * turb_state_[i] + turb_b_[i] * n[i];
     }
     w += turb_state_;
   }
