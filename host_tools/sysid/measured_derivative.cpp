@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/model/rover_model.hpp"
 #include "host_tools/sysid/signal_filter.hpp"
 
 namespace rvp::sysid {
@@ -10,6 +11,9 @@ namespace {
 constexpr double kGravity = 9.80665;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinQuadHeight_m = 1.0;
+// Below walking pace the plant's tyres (regularised slip at standstill) turn the rover in ways
+// no speed-proportional model describes; the model's domain is a moving rover.
+constexpr float kMinRoverSpeed_mps = 0.5f;
 
 std::vector<double> column(const std::vector<StateArray>& x, int i) {
   std::vector<double> c(x.size());
@@ -92,7 +96,9 @@ MeasuredDerivative measure_derivative(const ProfileTrace& t) {
   std::vector<uint8_t> ok(n, 0);
   for (size_t k = 0; k < n; ++k) {
     const ProfileSample& s = t.samples[k];
-    ok[k] = s.armed && (!quad || -static_cast<double>(s.est.pos_ned_m[2]) > kMinQuadHeight_m) ? 1 : 0;
+    const bool in_domain = quad ? -static_cast<double>(s.est.pos_ned_m[2]) > kMinQuadHeight_m
+                                : std::fabs(rvp::core::model::rover_body_velocity(s.est).forward_mps) > kMinRoverSpeed_mps;
+    ok[k] = s.armed && in_domain ? 1 : 0;
   }
   m.valid.assign(n, 0);
   long run = 0;  // consecutive ok samples ending at k

@@ -15,7 +15,8 @@
 // (smooth_states()). Rover: planar entries only (N, E, yaw rate), the rest 0.
 //
 // valid[k]: the whole filter window around k was armed and, for the quad, airborne (estimated
-// height above home > 1 m: gear contact and the ground are not in the model).
+// height above home > 1 m: gear contact and the ground are not in the model; rover: forward
+// speed > 0.5 m/s).
 // Complexity O(n) / Allocates the arrays / any thread.
 #pragma once
 #include <array>
