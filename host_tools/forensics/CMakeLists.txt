@@ -12,3 +12,8 @@ target_include_directories(rvp_forensics PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rvp_forensics PRIVATE rvp_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(rvp_forensics PUBLIC Threads::Threads)
+
+# The diagnosis procedure over the real replayer (separate so the algorithms above stay testable
+# without it).
+add_library(rvp_diagnosis STATIC diagnosis.cpp)
+target_link_libraries(rvp_diagnosis PUBLIC rvp_forensics rvp_replay PRIVATE rvp_warnings)

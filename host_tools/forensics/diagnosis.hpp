@@ -1,0 +1,72 @@
+// Diagnosis: the paper's overall procedure (§IV "Diagnosis Procedure") over the real replayer.
+//   1. Vanilla replay. It reproduces the recorded (genuine) accident -> the log is clean: the
+//      non-spoofing what-if search (root_cause_search.hpp) over the recorded commanded events
+//      and the vehicle's safety-check thresholds, with disturbances as the last resort
+//      ("external disturbance").
+//   2. Otherwise -> spoofing analysis: gradual validation along the SCG (gradual_validation.hpp).
+//      Checking sensor s: replay with state synchronisation off, every sensor synthesised from
+//      the replayed state (clean) except s, which reads its recorded values. A genuine s gives
+//      about the clean replay; a spoofed s drives the virtual vehicle as it drove the real one.
+//      The replay error e(t) = |pos(s recorded) - pos(clean)| beyond check_tolerance_m means s
+//      is spoofed; its start time comes from e(t) by second-derivative analysis (start_time.hpp).
+//      No sensor spoofed -> "external disturbance, no spoofing".
+// Replays run through replay::replay_all (parallel, thread-count independent). Host only.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host_tools/forensics/gradual_validation.hpp"
+#include "host_tools/forensics/root_cause_search.hpp"
+#include "host_tools/forensics/start_time.hpp"
+#include "host_tools/replay/replay_input.hpp"
+#include "host_tools/replay/replay_outcome.hpp"
+#include "host_tools/replay/replayer.hpp"
+
+namespace rvp::forensics {
+
+struct DiagnosisOptions {
+  unsigned threads = 2;
+  uint64_t seed = 1;
+  size_t max_replays = 300;
+  double check_tolerance_m = 2.0;   // spoofing check: max |pos(s recorded) - pos(clean)|
+  replay::ReplayOptions replay;     // trace decimation, match tolerances
+  // Progress: replays done, best (f1 + f2) so far (-1 none), phase text.
+  std::function<void(size_t replays, int best, const std::string& phase)> progress;
+};
+
+enum class DiagnosisKind : uint8_t { kRootCause, kExternalDisturbance, kSpoofing, kUnexplained };
+
+struct SpoofedSensor {
+  ScgSensor sensor = ScgSensor::kGps;
+  bool conservative = false;        // unverifiable, not shown spoofed by a check
+  std::optional<double> start_s;
+  StartTimeAnalysis analysis;
+};
+
+struct Diagnosis {
+  DiagnosisKind kind = DiagnosisKind::kUnexplained;
+  std::string verdict;              // the one line `rvplayer diagnose` prints
+  bool vanilla_reproduced = false;
+  replay::ReplayOutcome vanilla;    // evidence: the vanilla replay (trace kept)
+  std::optional<replay::ReplayOutcome> best_whatif;  // the minimal mutation's replay (trace kept)
+  std::vector<EventCandidate> events;
+  std::vector<ThresholdCandidate> thresholds;
+  RootCauseResult search;           // kRootCause / kExternalDisturbance
+  ValidationResult validation;      // spoofing analysis
+  std::vector<SpoofedSensor> spoofed;
+  size_t replays = 0;
+  double wall_s = 0.0;
+};
+
+Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& options = {});
+
+// The safety-check thresholds the search may change for this vehicle, with the value in force
+// at the accident (default, or the last recorded set) and the parameter table's range/default.
+std::vector<ThresholdCandidate> safety_thresholds(const replay::ReplayInput& input);
+
+const char* kind_name(DiagnosisKind k);
+
+}  // namespace rvp::forensics
