@@ -13,6 +13,7 @@ PACKAGES="
   g++-arm-linux-gnueabihf
   qemu-user qemu-system-arm
   binutils
+  libssl-dev
 "
 
 missing=""
