@@ -24,7 +24,10 @@ DisturbanceObserver::DisturbanceObserver(const LoggerModel& model, uint32_t loop
     : model_(model),
       // inv_dt = f_m is exact in binary32, so the finite difference is scaled exactly.
       dt_s_(1.0f / static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)),
-      inv_dt_(static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)) {}
+      inv_dt_(static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)) {
+  lag_ = model.vehicle == pb::VehicleType::kRover ? model::rover_command_lag(model.rover, dt_s_)
+                                                  : model::quad_command_lag(model.quad, dt_s_);
+}
 
 VehicleState DisturbanceObserver::derivative(const VehicleState& s, const ActuatorCommand& u) const noexcept {
   switch (model_.vehicle) {
@@ -39,7 +42,8 @@ VehicleState DisturbanceObserver::derivative(const VehicleState& s, const Actuat
 DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const ActuatorCommand& u) noexcept {
   DisturbanceEstimate est{};
   if (has_prev_) {
-    const VehicleState d = derivative(prev_s_, prev_u_);
+    const ActuatorCommand z = lag_.push(prev_u_);
+    const VehicleState d = derivative(prev_s_, z);
     // Prediction s^(t): the explicit-Euler step of quad_step / rover_step, written out so the
     // derivative is evaluated once and shared with Eq. 3.
     VehicleState pred{};

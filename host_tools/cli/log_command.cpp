@@ -106,20 +106,21 @@ int stats(const std::string& path) {
     }
   }
   const double span_s = log.records.empty() ? 0.0 : static_cast<double>(t1 - t0) * 1e-6;
+  const auto d = [](uint64_t v) { return static_cast<double>(v); };
   std::printf("span %.1f s, %llu record bytes, %.1f B/s, %.2f MB per flight-hour\n", span_s,
-              static_cast<unsigned long long>(total_bytes), span_s > 0 ? total_bytes / span_s : 0.0,
-              span_s > 0 ? total_bytes / span_s * 3600.0 / 1e6 : 0.0);
+              static_cast<unsigned long long>(total_bytes), span_s > 0 ? d(total_bytes) / span_s : 0.0,
+              span_s > 0 ? d(total_bytes) / span_s * 3600.0 / 1e6 : 0.0);
   std::printf("%-12s %10s %12s %8s\n", "kind", "records", "bytes", "share");
   for (const auto& [name, cb] : per_kind) {
     std::printf("%-12s %10llu %12llu %7.1f%%\n", name.c_str(), static_cast<unsigned long long>(cb.first),
-                static_cast<unsigned long long>(cb.second), total_bytes ? 100.0 * cb.second / total_bytes : 0.0);
+                static_cast<unsigned long long>(cb.second), total_bytes ? 100.0 * d(cb.second) / d(total_bytes) : 0.0);
   }
   std::printf("gaps: %llu records, %llu records lost\n", static_cast<unsigned long long>(gaps),
               static_cast<unsigned long long>(gap_records_lost));
   std::printf("alpha histogram (disturbance records):");
   for (int b = 0; b < 10; ++b) std::printf(" [%.1f,%.1f%s %u", b / 10.0, (b + 1) / 10.0, b == 9 ? "]" : ")", alpha_hist[b]);
   std::printf("\nrate over time (10 s bins, B/s):");
-  for (const auto& [bin, b] : bytes_per_bin) std::printf(" %llus:%.0f", static_cast<unsigned long long>(bin * 10), b / 10.0);
+  for (const auto& [bin, b] : bytes_per_bin) std::printf(" %llus:%.0f", static_cast<unsigned long long>(bin * 10), d(b) / 10.0);
   std::printf("\n");
   return log.stats.sectors_skipped != 0 || log.stats.undecodable != 0 ? kExitFailure : kExitOk;
 }

@@ -72,9 +72,9 @@ RunResult fly_once(const rvp::proto::Scenario& sc, const rvp::core::LoggerModel&
   const rvp::logfile::LogFile log = rvp::logfile::decode_log_image(sink.image());
   for (const auto& e : log.records) {
     r.log_bytes += e.encoded_bytes + (e.encoded_bytes < 128 ? 1u : 2u);
-    r.disturbance_records += e.record.has_disturbance() ? 1 : 0;
-    r.events += e.record.has_event() ? 1 : 0;
-    r.gaps += e.record.has_gap() ? 1 : 0;
+    r.disturbance_records += e.record.has_disturbance() ? 1u : 0u;
+    r.events += e.record.has_event() ? 1u : 0u;
+    r.gaps += e.record.has_gap() ? 1u : 0u;
   }
   std::vector<uint32_t> ns = sink.tick_ns();
   if (!ns.empty()) {
@@ -129,10 +129,11 @@ int run_log_size_bench(const std::vector<std::string>& args) {
         mx.push_back(r.tick_max_ns);
       }
       const double h = r.flown_s / 3600.0;
+      const double log_b = static_cast<double>(r.log_bytes), naive_b = static_cast<double>(r.naive_bytes);
       std::printf("%-28s %6.1f %8.1f %12.3f %12.3f %9.2f%% %9.1f %8.0fns %8.0fns %8.0fns\n", sc.name().c_str(),
-                  w >= 0 ? w : sc.environment().wind_speed_mps(), r.flown_s, r.log_bytes / h / 1e6,
-                  r.naive_bytes / h / 1e6, 100.0 * (1.0 - static_cast<double>(r.log_bytes) / r.naive_bytes),
-                  r.disturbance_records / r.flown_s, median(med), median(p99), median(mx));
+                  w >= 0 ? w : sc.environment().wind_speed_mps(), r.flown_s, log_b / h / 1e6,
+                  naive_b / h / 1e6, 100.0 * (1.0 - log_b / naive_b),
+                  static_cast<double>(r.disturbance_records) / r.flown_s, median(med), median(p99), median(mx));
     }
   }
   return kExitOk;
