@@ -85,6 +85,8 @@ class HilFeed {
   }
 
   uint32_t frames_queued() const noexcept { return frames_q_.size_approx(); }
+  // Thread side (the fill() caller) only: frames queued so far, and whether all input is queued.
+  uint64_t frames_fed() const noexcept { return next_frame_tick_; }
   bool input_finished() const noexcept { return status_ == Status::kNotFound; }
   Status status() const noexcept { return status_; }
 

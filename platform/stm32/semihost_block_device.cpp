@@ -1,18 +1,9 @@
 #include "platform/stm32/semihost_block_device.hpp"
 
 namespace rvp::platform::stm32 {
-namespace {
-constexpr uint32_t kZeroChunkSectors = 8;
-const uint8_t kZeros[kZeroChunkSectors * hal::BlockDevice::kSectorBytes] = {};
-}  // namespace
-
 Status SemihostBlockDevice::open(const char* path, uint32_t sector_count, uint32_t preferred_write_sectors) noexcept {
   if (sector_count == 0u || preferred_write_sectors == 0u) return Status::kInvalidArgument;
   if (!ok(file_.open(path, SemihostFile::Mode::kCreateReadWriteBinary))) return Status::kIoError;
-  for (uint32_t s = 0; s < sector_count; s += kZeroChunkSectors) {
-    const uint32_t n = sector_count - s < kZeroChunkSectors ? sector_count - s : kZeroChunkSectors;
-    if (!ok(file_.write(kZeros, n * kSectorBytes))) return Status::kIoError;
-  }
   sectors_ = sector_count;
   preferred_ = preferred_write_sectors;
   return Status::kOk;

@@ -1,7 +1,8 @@
 // SemihostBlockDevice — hal::BlockDevice on a host file through ARM semihosting: the SD-card
-// stand-in of the M4 image under QEMU. open() creates/truncates the file and fills it with zero
-// sectors (like FileBlockDevice's extension), so the medium images of the M4, the A7 and the
-// host compare byte for byte.
+// stand-in of the M4 image under QEMU. open() creates/truncates the file; it grows as sectors
+// are written. Reading a sector beyond the file's end fails (kIoError): HIL playback wraps the
+// device in platform/hil/erased_tail_device.hpp, which answers those reads with erased bytes,
+// so the medium image is the one `rvplayer fly` writes and the three targets compare.
 //
 // Where a real card plugs in: an `SdBlockDevice final : hal::BlockDevice` over the STM32F4 SDIO
 // peripheral (CMD17/18 read, CMD24/25 write of 512 B blocks with DMA into the 192 KiB SRAM,
@@ -21,7 +22,7 @@ class SemihostBlockDevice final : public hal::BlockDevice {
  public:
   SemihostBlockDevice() noexcept = default;
 
-  // Creates (truncating) `path` as a zero-filled medium of sector_count sectors.
+  // Creates (truncating) `path` as a medium of sector_count sectors, empty so far.
   [[nodiscard]] Status open(const char* path, uint32_t sector_count, uint32_t preferred_write_sectors) noexcept;
   void close() noexcept { file_.close(); }
 

@@ -3,7 +3,7 @@
 //     recorded commands -> CopterAutopilot::update -> AdaptiveLogger::tick -> LoggerRing.
 //   Thread mode (main loop): reads sensors.bin / hil_inputs.bin ahead into the queue
 //     (semihosting only here, never in the ISR), runs the LogWriter step of each finished tick
-//     into a LogStore on a SemihostBlockDevice (onboard.rvlog), sleeps in WFI.
+//     into a LogStore on a SemihostBlockDevice (onboard.rvlog, erased tail), sleeps in WFI.
 // Determinism: core/hil/hil_lockstep.hpp — the ISR skips a period until the writer has stepped
 // for the previous tick, so what is logged never depends on timing; the log equals the one
 // `rvplayer fly` wrote for the same run. Files are in the current directory of qemu-system-arm.
@@ -17,11 +17,14 @@
 #include <new>
 
 #include "core/control/copter_autopilot.hpp"
+#include "core/hil/hil_control_tick.hpp"
 #include "core/hil/hil_feed.hpp"
 #include "core/hil/hil_lockstep.hpp"
+#include "core/hil/hil_thread_step.hpp"
 #include "core/hil/hil_vehicle.hpp"
 #include "core/logger/adaptive_logger.hpp"
 #include "core/logger/gap_record_encoder.hpp"
+#include "platform/hil/erased_tail_device.hpp"
 #include "platform/hil/hil_log_setup.hpp"
 #include "platform/stm32/boards/mps2_an386/board.hpp"
 #include "platform/stm32/semihost_block_device.hpp"
@@ -69,26 +72,17 @@ hil::HilLockstep g_lock;
 std::atomic<ControlContext*> g_ctx{nullptr};
 
 void control_tick(ControlContext& c) noexcept {
-  if (!c.lock->may_tick()) {
+  hil::HilTickStamps t{};
+  const hil::HilPeriod p = hil::hil_control_tick(*c.feed, *c.vehicle, *c.lock, &c.command_status,
+                                                 [] { return SysTick::current_value(); }, &t);
+  if (p == hil::HilPeriod::kWriterBehind) {
     ++c.skipped_periods;
-    return;
-  }
-  SensorFrame frame;
-  Status st = Status::kOk;
-  hil::HilVehicle& v = *c.vehicle;
-  if (!c.feed->pop_tick(&frame, [&v](const hil::HilCommand& cmd) noexcept { return v.apply(cmd); }, &st)) {
+  } else if (p == hil::HilPeriod::kStarved) {
     ++c.starved_periods;
-    return;
+  } else {
+    c.autopilot_cost.add(SysTick::elapsed(t.before_autopilot, t.before_logger));
+    c.logger_cost.add(SysTick::elapsed(t.before_logger, t.after_logger));
   }
-  if (!ok(st) && ok(c.command_status)) c.command_status = st;
-  const uint32_t t0 = SysTick::current_value();
-  const ActuatorCommand u = v.autopilot_update(frame);
-  const uint32_t t1 = SysTick::current_value();
-  v.logger_tick(frame, u);
-  const uint32_t t2 = SysTick::current_value();
-  c.autopilot_cost.add(SysTick::elapsed(t0, t1));
-  c.logger_cost.add(SysTick::elapsed(t1, t2));
-  c.lock->ticked(frame.t_us);
 }
 
 int fail(const char* what, Status st, int code) {
@@ -132,7 +126,8 @@ int main() {
   if (!ok(st)) return fail("onboard.rvlog", st, 2);
   if (cfg.medium.store_buffer_sectors > kMaxStoreBufferSectors) return fail("store buffer", Status::kNoSpace, 2);
   static uint8_t store_buffer[kMaxStoreBufferSectors * rvp::hal::BlockDevice::kSectorBytes];
-  static rvp::storage::LogStore store(dev, store_buffer, cfg.medium.store_buffer_sectors,
+  static rvp::platform::hil::ErasedTailDevice card(dev);
+  static rvp::storage::LogStore store(card, store_buffer, cfg.medium.store_buffer_sectors,
                                       rvp::platform::hil::store_config(cfg.medium));
   st = store.mount();
   if (!ok(st)) return fail("mount", st, 2);
@@ -151,10 +146,9 @@ int main() {
   g_ctx.store(&ctx, std::memory_order_release);
   SysTick::start(Board::kCoreClockHz / kLoopHz - 1u);
   for (;;) {
-    if (feed_st == Status::kOk) feed_st = feed.fill();
-    if (feed_st != Status::kOk && feed_st != Status::kNotFound) break;
-    if (hil::hil_writer_poll(g_lock, writer_clock, writer)) continue;
-    if (feed.input_finished() && feed.frames_queued() == 0u && g_lock.may_tick()) break;
+    const hil::HilThreadState s = hil::hil_thread_step(feed, &feed_st, g_lock, writer_clock, writer);
+    if (s == hil::HilThreadState::kBusy) continue;
+    if (s != hil::HilThreadState::kIdle) break;
     wait_for_interrupt();  // woken by the next SysTick at the latest
   }
   SysTick::stop();
