@@ -9,5 +9,7 @@ add_executable(rvplayer
   log_size_bench.cpp
   sysid_command.cpp
   profile_command.cpp
+  replay_command.cpp
+  replay_bench.cpp
 )
-target_link_libraries(rvplayer PRIVATE rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)
+target_link_libraries(rvplayer PRIVATE rvp_replay_eval rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)

@@ -10,10 +10,11 @@ const Command& eval_command();
 const Command& log_command();
 const Command& sysid_command();
 const Command& profile_command();
+const Command& replay_command();
 
 const std::vector<const Command*>& commands() {
   static const std::vector<const Command*> all = {&fly_command(), &eval_command(), &log_command(), &sysid_command(),
-                                                  &profile_command()};
+                                                  &profile_command(), &replay_command()};
   return all;
 }
 

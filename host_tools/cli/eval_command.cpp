@@ -16,6 +16,11 @@
 #include "host_tools/fieldsim/scenario_loader.hpp"
 
 namespace rvp::cli {
+
+bool is_replay_benchmark(const std::string& name);  // replay_bench.cpp
+void replay_benchmark_help(std::ostream& out);
+int run_replay_benchmark(const std::vector<std::string>& args);
+
 namespace {
 
 double thread_cpu_s() {
@@ -48,11 +53,13 @@ void eval_help(std::ostream& out) {
          "              wind) N times (default 5) on one core without writing outputs, and reports\n"
          "              simulated seconds per CPU second (and per wall second) for each run, medians.\n"
          "              Goal: >= 1000x real time.\n\n"
-         "example: rvplayer eval sim-speed --runs 7\n";
+         "example: rvplayer eval sim-speed --runs 7\n\n";
+  replay_benchmark_help(out);
 }
 
 int eval_run(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError{"missing benchmark name (sim-speed)"};
+  if (is_replay_benchmark(args[0])) return run_replay_benchmark(args);
   if (args[0] != "sim-speed") throw UsageError{"unknown benchmark '" + args[0] + "' (known: sim-speed)"};
   int runs = 5;
   std::string file;

@@ -35,6 +35,10 @@ struct ReplayModel {
   rvp::core::model::QuadCoefficients quad;
   rvp::core::model::RoverCoefficients rover;
   std::string model_id;
+  // Feed the model through core/model CommandLag (command_lag.hpp) as sysid fitted it. Must match
+  // what the on-board logger fed its disturbance observer, or the re-applied d^ double-counts
+  // the lag; the logger of this commit feeds raw commands, so the adapter leaves it off.
+  bool command_lag = false;
 };
 
 struct DisturbanceSample {  // proto Disturbance

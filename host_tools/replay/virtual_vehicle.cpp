@@ -13,6 +13,9 @@ VirtualVehicle::VirtualVehicle(const ReplayInput& input, const rvp::core::Vehicl
     : quad_(input.quad()),
       qc_(input.model.quad),
       rc_(input.model.rover),
+      lagged_(input.model.command_lag),
+      lag_(input.quad() ? rvp::core::model::quad_command_lag(input.model.quad, 1.0f / static_cast<float>(input.boot.loop_rate_hz))
+                        : rvp::core::model::rover_command_lag(input.model.rover, 1.0f / static_cast<float>(input.boot.loop_rate_hz))),
       obstacles_(input.accident.obstacles),
       s_(initial),
       ground_d_m_(initial.pos_ned_m[2]) {
@@ -43,8 +46,10 @@ void VirtualVehicle::step(const rvp::core::ActuatorCommand& u, const Disturbance
   const rvp::core::VehicleState before = s_;
   // Explicit Euler on model + disturbance: the model's own step, then the disturbance's share of
   // the velocity and rate increments (identical to adding d to the derivative).
-  rvp::core::VehicleState n = quad_ ? rvp::core::model::quad_step(qc_, s_, u, dt_s)
-                                    : rvp::core::model::rover_step(rc_, s_, u, dt_s);
+  // CommandLag: push this tick's command, step with the returned input (command_lag.hpp).
+  const rvp::core::ActuatorCommand z = lagged_ ? lag_.push(u) : u;
+  rvp::core::VehicleState n = quad_ ? rvp::core::model::quad_step(qc_, s_, z, dt_s)
+                                    : rvp::core::model::rover_step(rc_, s_, z, dt_s);
   for (int i = 0; i < 3; ++i) {
     n.vel_ned_mps[i] += dt_s * d.lin_accel_ned_mps2[i];
     n.rates_body_radps[i] += dt_s * d.ang_accel_body_radps2[i];

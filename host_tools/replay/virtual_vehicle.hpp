@@ -14,6 +14,7 @@
 
 #include "core/control/sensor_frame.hpp"
 #include "core/control/vehicle_state.hpp"
+#include "core/model/command_lag.hpp"
 #include "host_tools/fieldsim/crash_state.hpp"
 #include "host_tools/fieldsim/obstacle_map.hpp"
 #include "host_tools/replay/replay_input.hpp"
@@ -47,6 +48,8 @@ class VirtualVehicle {
   bool quad_;
   rvp::core::model::QuadCoefficients qc_;
   rvp::core::model::RoverCoefficients rc_;
+  bool lagged_;
+  rvp::core::model::CommandLag lag_;
   rvp::fieldsim::ObstacleMap obstacles_;
   rvp::core::VehicleState s_{};
   float accel_ned_mps2_[3] = {0.0f, 0.0f, 0.0f};

@@ -1,0 +1,275 @@
+// rvplayer eval replay-accuracy | replay-fidelity | replay-speed: the replayer's benchmarks
+// (issue 6; paper §V-B "Replay Accuracy", Fig. 11 "Fidelity of What-if Analysis").
+// Every flight is flown in the field simulator with the vehicle's own on-board logger riding
+// along (replay::record_flight); the replay sees only the log, the ground truth is for scoring.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "host_tools/cli/command.hpp"
+#include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/replay/recorded_flight.hpp"
+#include "host_tools/replay/replay_executor.hpp"
+#include "host_tools/replay/replayer.hpp"
+#include "host_tools/replay/trace_error.hpp"
+
+namespace rvp::cli {
+namespace {
+
+using rvp::replay::RecordedFlight;
+using rvp::replay::ReplayPolicy;
+using rvp::replay::TraceError;
+
+struct BenchArgs {
+  std::string quad_model, rover_model, scenario_dir = "scenarios";
+  std::vector<double> winds = {4.0, 9.0, 20.0};
+  unsigned threads = 0;
+  int runs = 5;
+};
+
+BenchArgs parse_bench_args(const std::vector<std::string>& args) {
+  BenchArgs b;
+  for (size_t i = 1; i < args.size(); ++i) {
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError{args[i] + " needs a value"};
+      return args[++i];
+    };
+    const std::string& a = args[i];
+    if (a == "--quad-model") b.quad_model = value();
+    else if (a == "--rover-model") b.rover_model = value();
+    else if (a == "--scenarios") b.scenario_dir = value();
+    else if (a == "--threads") b.threads = static_cast<unsigned>(parse_int(a, value()));
+    else if (a == "--runs") b.runs = std::max(1, parse_int(a, value()));
+    else if (a == "--winds") {
+      b.winds.clear();
+      std::string s = value();
+      size_t p = 0;
+      while (p <= s.size()) {
+        const size_t q = std::min(s.find(',', p), s.size());
+        b.winds.push_back(parse_double("--winds", s.substr(p, q - p)));
+        p = q + 1;
+      }
+    } else throw UsageError{"unknown option '" + a + "'"};
+  }
+  return b;
+}
+
+// Error vs the truth from arming (the mission) to the end of the replayed trace.
+TraceError error_vs_truth(const rvp::replay::ReplayOutcome& o, const RecordedFlight& f) {
+  uint64_t t_arm = 0;
+  for (const rvp::replay::ReplaySample& s : o.trace) {
+    if (s.armed) {
+      t_arm = s.t_us;
+      break;
+    }
+  }
+  return rvp::replay::trace_error(o.trace, f.truth, t_arm, o.trace.empty() ? 0 : o.trace.back().t_us);
+}
+
+void print_error(const char* label, const TraceError& e) {
+  std::printf(" %s %6.3f %6.3f %6.2f %6.2f |", label, e.mean_pos_m, e.max_pos_m, e.mean_att_deg, e.max_att_deg);
+}
+
+int replay_accuracy(const BenchArgs& b) {
+  if (b.quad_model.empty() || b.rover_model.empty()) throw UsageError{"replay-accuracy needs --quad-model and --rover-model"};
+  const rvp::core::LoggerModel qm = rvp::logfile::load_model_file(b.quad_model);
+  const rvp::core::LoggerModel rm = rvp::logfile::load_model_file(b.rover_model);
+  struct Row {
+    std::string vehicle, mission;
+    double wind;
+    TraceError vanilla, baseline;
+    bool ok = false;
+  };
+  std::vector<Row> rows;
+  for (const char* v : {"quad", "rover"}) {
+    for (const char* m : {"square", "star", "straight", "zigzag"}) {
+      for (double w : b.winds) rows.push_back(Row{v, m, w, {}, {}});
+    }
+  }
+  std::atomic<size_t> next{0};
+  auto work = [&]() {
+    for (size_t i = next.fetch_add(1); i < rows.size(); i = next.fetch_add(1)) {
+      Row& r = rows[i];
+      rvp::proto::Scenario sc =
+          rvp::fieldsim::load_scenario_file(b.scenario_dir + "/" + r.vehicle + "_" + r.mission + ".txtpb");
+      sc.mutable_environment()->set_wind_speed_mps(r.wind);  // SIM_WIND_SPD
+      if (sc.environment().wind_dir_deg() == 0.0) sc.mutable_environment()->set_wind_dir_deg(45.0);
+      const RecordedFlight f = rvp::replay::record_flight(sc, r.vehicle == "quad" ? qm : rm);
+      ReplayPolicy baseline;
+      baseline.disturbances = false;
+      r.vanilla = error_vs_truth(rvp::replay::replay(f.input, ReplayPolicy{}), f);
+      r.baseline = error_vs_truth(rvp::replay::replay(f.input, baseline), f);
+      r.ok = true;
+    }
+  };
+  unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : b.threads;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  std::printf("replay accuracy vs field-simulator ground truth (from arming to the end; pos m, att deg)\n");
+  std::printf("vehicle mission  wind |  vanilla: mean_pos max_pos mean_att max_att |  no-disturbance baseline: same | pos x\n");
+  bool goal = true;
+  for (const Row& r : rows) {
+    std::printf("%-7s %-8s %4.0f |", r.vehicle.c_str(), r.mission.c_str(), r.wind);
+    print_error("", r.vanilla);
+    print_error("", r.baseline);
+    const double ratio = r.vanilla.mean_pos_m > 0 ? r.baseline.mean_pos_m / r.vanilla.mean_pos_m : 0.0;
+    std::printf(" %5.1f\n", ratio);
+    goal = goal && r.vanilla.mean_pos_m <= 0.5 && r.vanilla.mean_att_deg <= 4.0;
+  }
+  std::printf("goal (every row mean pos <= 0.5 m, mean att <= 4 deg): %s\n", goal ? "MET" : "NOT MET");
+  return kExitOk;
+}
+
+// Paper Fig. 11: a square mission with three parameter updates; every subset disabled in replay
+// vs. the field simulator re-flying with the same subset disabled and the same seed.
+int replay_fidelity(const BenchArgs& b) {
+  if (b.quad_model.empty()) throw UsageError{"replay-fidelity needs --quad-model"};
+  const rvp::core::LoggerModel qm = rvp::logfile::load_model_file(b.quad_model);
+  rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(b.scenario_dir + "/quad_square.txtpb");
+  sc.set_name("fidelity_square");
+  sc.mutable_environment()->set_wind_speed_mps(4.0);
+  sc.mutable_environment()->set_wind_dir_deg(135.0);  // SE breeze, as the paper's field day
+  sc.mutable_environment()->mutable_turbulence()->set_intensity_mps(0.5);
+  const char* names[3] = {"WP_YAW_BEHAVIOR", "WPNAV_SPEED", "FS_THR_VALUE"};
+  const double values[3] = {0.0, 800.0, 950.0};
+  const double times[3] = {12.0, 20.0, 28.0};
+  for (int i = 0; i < 3; ++i) {
+    rvp::proto::Event* e = sc.add_event();
+    e->set_t_s(times[i]);
+    e->mutable_param_set()->set_name(names[i]);
+    e->mutable_param_set()->set_value(values[i]);
+  }
+  const RecordedFlight rec = rvp::replay::record_flight(sc, qm);
+  // Replay event index of each scenario event: the param set with its name at its time.
+  int replay_index[3] = {-1, -1, -1};
+  for (int i = 0; i < 3; ++i) {
+    for (size_t k = 0; k < rec.input.events.size(); ++k) {
+      const auto& e = rec.input.events[k];
+      if (e.kind == rvp::replay::ReplayEventKind::kParamSet && e.name == names[i] &&
+          std::llabs(static_cast<long long>(e.t_us) - static_cast<long long>(times[i] * 1e6)) < 3000) {
+        replay_index[i] = static_cast<int>(k);
+      }
+    }
+    if (replay_index[i] < 0) throw std::runtime_error(std::string("fidelity: ") + names[i] + " not in the log");
+  }
+  struct Row {
+    int mask;
+    TraceError replay_vs_refly, refly_vs_all;
+  };
+  std::vector<Row> rows(8);
+  std::vector<std::vector<rvp::replay::StateSample>> refly(8);
+  std::vector<ReplayPolicy> policies(8);
+  for (int mask = 0; mask < 8; ++mask) {
+    for (int i = 0; i < 3; ++i) {
+      if ((mask >> i) & 1) policies[static_cast<size_t>(mask)].disabled_events.insert(replay_index[i]);
+    }
+  }
+  const std::vector<rvp::replay::ReplayOutcome> outs = rvp::replay::replay_all(rec.input, policies, {}, b.threads);
+  std::atomic<int> next{0};
+  auto work = [&]() {
+    for (int mask = next.fetch_add(1); mask < 8; mask = next.fetch_add(1)) {
+      rvp::fieldsim::FlyOptions opt;
+      for (int i = 0; i < 3; ++i) {
+        if ((mask >> i) & 1) opt.disabled_events.insert(sc.event_size() - 3 + i);
+      }
+      refly[static_cast<size_t>(mask)] = rvp::replay::record_flight(sc, qm, opt).truth;
+    }
+  };
+  unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : b.threads;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  std::printf("what-if fidelity (paper Fig. 11): square mission, updates A=WP_YAW_BEHAVIOR B=WPNAV_SPEED C=FS_THR_VALUE\n");
+  std::printf("disabled | replay vs re-flight: mean_pos max_pos mean_att max_att | re-flight vs no update disabled: same\n");
+  for (int mask = 0; mask < 8; ++mask) {
+    Row& r = rows[static_cast<size_t>(mask)];
+    const auto& o = outs[static_cast<size_t>(mask)];
+    const uint64_t t_end = o.trace.empty() ? 0 : o.trace.back().t_us;
+    r.replay_vs_refly = rvp::replay::trace_error(o.trace, refly[static_cast<size_t>(mask)], 1000000, t_end);
+    r.refly_vs_all = rvp::replay::trace_error(refly[static_cast<size_t>(mask)], refly[0], 1000000, t_end);
+    std::string label;
+    for (int i = 0; i < 3; ++i) {
+      if ((mask >> i) & 1) label += static_cast<char>('A' + i);
+    }
+    std::printf("%-8s |", label.empty() ? "-" : label.c_str());
+    print_error("", r.replay_vs_refly);
+    print_error("", r.refly_vs_all);
+    std::printf("\n");
+  }
+  return kExitOk;
+}
+
+double thread_cpu_now_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+int replay_speed(const BenchArgs& b) {
+  if (b.quad_model.empty()) throw UsageError{"replay-speed needs --quad-model"};
+  const rvp::core::LoggerModel qm = rvp::logfile::load_model_file(b.quad_model);
+  rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(b.scenario_dir + "/quad_square.txtpb");
+  sc.mutable_environment()->set_wind_speed_mps(9.0);
+  const RecordedFlight rec = rvp::replay::record_flight(sc, qm);
+  std::vector<double> ratios;
+  for (int i = 0; i < b.runs; ++i) {
+    const double c0 = thread_cpu_now_s();
+    const rvp::replay::ReplayOutcome o = rvp::replay::replay(rec.input, ReplayPolicy{});
+    const double cpu = thread_cpu_now_s() - c0;
+    ratios.push_back(o.replayed_s / cpu);
+    std::printf("run %d: %.1f replayed s in %.4f CPU s = %.0fx real time\n", i + 1, o.replayed_s, cpu, o.replayed_s / cpu);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("replay-speed median (quad 400 Hz, one core): %.0fx real time (goal >= 2000x)\n", ratios[ratios.size() / 2]);
+  std::vector<ReplayPolicy> ps(8);
+  for (size_t i = 0; i < ps.size(); ++i) ps[i].thresholds["FS_CRASH_ANGLE"] = 20.0f + static_cast<float>(i);
+  std::vector<double> speedups;
+  for (int i = 0; i < b.runs; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    (void)rvp::replay::replay_all(rec.input, ps, {}, 1);
+    const double w1 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t0 = std::chrono::steady_clock::now();
+    (void)rvp::replay::replay_all(rec.input, ps, {}, 2);
+    const double w2 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    speedups.push_back(w1 / w2);
+    std::printf("run %d: 8 replays: 1 thread %.3f s, 2 threads %.3f s, speed-up %.2fx\n", i + 1, w1, w2, w1 / w2);
+  }
+  std::sort(speedups.begin(), speedups.end());
+  std::printf("executor speed-up on 2 threads (median): %.2fx (wall clock; the machine is shared)\n",
+              speedups[speedups.size() / 2]);
+  return kExitOk;
+}
+
+}  // namespace
+
+bool is_replay_benchmark(const std::string& name) {
+  return name == "replay-accuracy" || name == "replay-fidelity" || name == "replay-speed";
+}
+
+void replay_benchmark_help(std::ostream& out) {
+  out << "  replay-accuracy --quad-model F --rover-model F [--winds 4,9,20] [--threads N]\n"
+         "              quad and rover x square/star/straight/zigzag x wind: mean/max position and attitude\n"
+         "              error of the vanilla replay vs the ground truth, and of the no-disturbance baseline\n"
+         "  replay-fidelity --quad-model F   square mission with three parameter updates: every subset\n"
+         "              disabled in replay vs the field simulator re-flying with that subset disabled\n"
+         "  replay-speed --quad-model F [--runs N]   single-core replay speed (quad 400 Hz) and the\n"
+         "              executor's 2-thread speed-up\n";
+}
+
+int run_replay_benchmark(const std::vector<std::string>& args) {
+  const BenchArgs b = parse_bench_args(args);
+  if (args[0] == "replay-accuracy") return replay_accuracy(b);
+  if (args[0] == "replay-fidelity") return replay_fidelity(b);
+  return replay_speed(b);
+}
+
+}  // namespace rvp::cli

@@ -1,0 +1,217 @@
+#include "host_tools/replay/log_replay_input.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace rvp::replay {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+void copy3(const google::protobuf::RepeatedField<float>& v, float out[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = v.size() == 3 ? v.Get(i) : 0.0f;
+}
+
+rvp::core::MissionItem mission_item_from(const rvp::proto::MissionItemEvent& m) {
+  rvp::core::MissionItem it{};
+  it.cmd = static_cast<rvp::core::MissionCmd>(m.command());
+  it.x_m = static_cast<float>(m.x()) * 1e-4f;
+  it.y_m = static_cast<float>(m.y()) * 1e-4f;
+  it.alt_m = -m.z();
+  it.param = m.param1();
+  const bool at_origin = m.x() == 0 && m.y() == 0;
+  it.here = at_origin && (it.cmd == rvp::core::MissionCmd::kTakeoff || it.cmd == rvp::core::MissionCmd::kLand ||
+                          it.cmd == rvp::core::MissionCmd::kRtl);
+  return it;
+}
+
+class EventCollector {
+ public:
+  EventCollector(ReplayInput* in, bool quad) : in_(in), quad_(quad) {}
+
+  void add(const rvp::proto::LogEvent& e) {
+    const uint64_t t = e.t_us();
+    if (!e.has_mission_item() || e.mission_item().started()) flush_mission();
+    if (e.has_param_set()) {
+      in_->events.push_back(ReplayEvent::param_set(t, e.param_set().name(), e.param_set().new_value()));
+    } else if (e.has_mode_change()) {
+      const auto& m = e.mode_change();
+      std::string name = mode_name_from_number(quad_, m.new_mode());
+      if (name.empty()) name = m.new_name();
+      target(m.source()).push_back(ReplayEvent::mode_change(t, name));
+    } else if (e.has_arm()) {
+      target(e.arm().source()).push_back(ReplayEvent::arm(t, e.arm().armed()));
+    } else if (e.has_mission_item()) {
+      const auto& m = e.mission_item();
+      if (m.started()) return;  // the replayed autopilot activates its own items
+      if (pending_ && (t != mission_t_us_ || m.seq() == 0)) flush_mission();
+      if (!pending_) {
+        pending_ = true;
+        mission_t_us_ = t;
+        mission_.clear();
+      }
+      (void)mission_.add(mission_item_from(m));
+    }
+  }
+  void flush_mission() {
+    if (!pending_) return;
+    in_->events.push_back(ReplayEvent::mission_upload(mission_t_us_, mission_));
+    pending_ = false;
+  }
+
+ private:
+  std::vector<ReplayEvent>& target(rvp::proto::EventSource s) {
+    return s == rvp::proto::SOURCE_GCS ? in_->events : in_->autopilot_events;
+  }
+  ReplayInput* in_;
+  bool quad_;
+  bool pending_ = false;
+  uint64_t mission_t_us_ = 0;
+  rvp::core::Mission mission_;
+};
+
+void merge_raw(const rvp::proto::RawSensors& r, RawSensorSample* s) {
+  s->t_us = r.t_us();
+  s->frame.t_us = r.t_us();
+  copy3(r.gyro_body_radps(), s->frame.imu.gyro_body_radps);
+  copy3(r.accel_body_mps2(), s->frame.imu.accel_body_mps2);
+  if (r.has_gps()) {
+    s->has_gps = true;
+    auto& g = s->frame.gps;
+    g.fresh = r.gps().fresh();
+    g.has_fix = r.gps().fix() >= rvp::proto::GPS_FIX_2D;
+    g.num_sats = static_cast<uint8_t>(std::min<uint32_t>(255, r.gps().num_sats()));
+    copy3(r.gps().pos_ned_m(), g.pos_ned_m);
+    copy3(r.gps().vel_ned_mps(), g.vel_ned_mps);
+    g.hacc_m = r.gps().hacc_m();
+  }
+  if (r.has_baro()) {
+    s->has_baro = true;
+    s->frame.baro.fresh = r.baro().fresh();
+    s->frame.baro.alt_m = r.baro().alt_m();
+  }
+  if (r.has_mag()) {
+    s->has_mag = true;
+    s->frame.mag.fresh = r.mag().fresh();
+    copy3(r.mag().field_body_ga(), s->frame.mag.field_body_ga);
+  }
+  if (r.has_range()) {
+    s->has_range = true;
+    s->frame.range.fresh = r.range().fresh();
+    s->frame.range.healthy = r.range().healthy();
+    s->frame.range.dist_m = r.range().dist_m();
+  }
+}
+
+}  // namespace
+
+ReplayModel replay_model_from(const rvp::core::LoggerModel& m) {
+  ReplayModel r;
+  r.quad = m.quad;
+  r.rover = m.rover;
+  r.model_id.assign(m.model_id.data(), m.model_id.size());
+  return r;
+}
+
+ReplayInput replay_input_from_log(const rvp::logfile::LogFile& log, const rvp::core::LoggerModel& model) {
+  ReplayInput in;
+  const rvp::proto::Boot& b = log.boot;
+  if (b.loop_rate_hz() == 0) throw std::invalid_argument(log.path + ": no Boot record with a loop rate");
+  in.boot.vehicle = b.vehicle();
+  in.boot.loop_rate_hz = b.loop_rate_hz();
+  in.boot.state_rate_hz = b.state_rate_hz();
+  in.boot.model_id = b.model_id();
+  in.boot.model_digest = b.model_digest();
+  const bool model_quad = model.vehicle == rvp::core::pb::VehicleType::kQuad;
+  if (model_quad != in.quad()) throw std::invalid_argument("the model is for another vehicle type than the log");
+  in.model = replay_model_from(model);
+  in.synth.has_rangefinder = in.quad();
+  in.accident.definition.set_crash(true);
+
+  EventCollector events(&in, in.quad());
+  for (const rvp::logfile::LogEntry& e : log.records) {
+    const rvp::proto::LogRecord& r = e.record;
+    in.t_end_us = std::max(in.t_end_us, e.t_us);
+    if (r.has_event()) {
+      events.add(r.event());
+    } else if (r.has_state()) {
+      StateSample s;
+      s.t_us = r.state().t_us();
+      copy3(r.state().pos_ned_m(), s.state.pos_ned_m);
+      copy3(r.state().vel_ned_mps(), s.state.vel_ned_mps);
+      copy3(r.state().euler_rad(), s.state.euler_rad);
+      copy3(r.state().rates_body_radps(), s.state.rates_body_radps);
+      in.states.push_back(s);
+    } else if (r.has_disturbance()) {
+      DisturbanceSample d;
+      d.t_us = r.disturbance().t_us();
+      copy3(r.disturbance().lin_accel_ned_mps2(), d.lin_accel_ned_mps2);
+      copy3(r.disturbance().ang_accel_body_radps2(), d.ang_accel_body_radps2);
+      in.disturbances.push_back(d);
+    } else if (r.has_raw_sensors()) {
+      if (in.raw_sensors.empty() || in.raw_sensors.back().t_us != r.raw_sensors().t_us()) {
+        in.raw_sensors.emplace_back();
+      }
+      merge_raw(r.raw_sensors(), &in.raw_sensors.back());
+    }
+  }
+  events.flush_mission();
+  return in;
+}
+
+std::vector<rvp::fieldsim::ObstacleShape> obstacles_from_scenario(const rvp::proto::Environment& env) {
+  using rvp::fieldsim::ObstacleKind;
+  std::vector<rvp::fieldsim::ObstacleShape> out;
+  for (const auto& o : env.obstacle()) {
+    rvp::fieldsim::ObstacleShape s;
+    s.north_m = o.north_m();
+    s.east_m = o.east_m();
+    s.yaw_rad = o.yaw_deg() * kDegToRad;
+    double dx = 0.5, dy = 0.5, dh = 1.8;  // person-sized default
+    if (o.kind() == rvp::proto::Obstacle::OBSTACLE_WALL) {
+      s.kind = ObstacleKind::kWall;
+      dx = 0.3, dy = 10.0, dh = 3.0;
+    } else if (o.kind() == rvp::proto::Obstacle::OBSTACLE_CONE) {
+      s.kind = ObstacleKind::kCone;
+      dx = 0.35, dy = 0.35, dh = 0.7;
+    } else {
+      s.kind = ObstacleKind::kPerson;
+    }
+    s.size_x_m = o.size_x_m() > 0.0 ? o.size_x_m() : dx;
+    s.size_y_m = o.size_y_m() > 0.0 ? o.size_y_m() : dy;
+    s.height_m = o.height_m() > 0.0 ? o.height_m() : dh;
+    out.push_back(s);
+  }
+  return out;
+}
+
+AccidentSpec accident_spec_from(const rvp::proto::Scenario& scenario) {
+  AccidentSpec a;
+  a.definition = scenario.accident();
+  a.planned_mission = scenario.mission();
+  a.obstacles = obstacles_from_scenario(scenario.environment());
+  return a;
+}
+
+void read_accident_json(const std::string& path, AccidentSpec* spec) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  std::smatch m;
+  if (std::regex_search(text, m, std::regex("\"accident\"\\s*:\\s*(true|false)"))) {
+    spec->recorded_happened = m[1] == "true";
+  }
+  if (std::regex_search(text, m, std::regex("\"kind\"\\s*:\\s*\"([^\"]*)\""))) {
+    spec->recorded_kind = m[1] == "none" ? "" : m[1].str();
+  }
+  if (std::regex_search(text, m, std::regex("\"t_s\"\\s*:\\s*([-0-9.eE+]+)"))) {
+    spec->recorded_t_s = std::stod(m[1]);
+  }
+}
+
+}  // namespace rvp::replay
