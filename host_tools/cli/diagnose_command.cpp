@@ -1,0 +1,106 @@
+// rvplayer diagnose: root-cause analysis of an accident from the on-board log (paper §IV).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+
+#include "host_tools/cli/command.hpp"
+#include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/logfile/log_file.hpp"
+#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/replay/log_replay_input.hpp"
+#include "host_tools/report/diagnosis_report.hpp"
+
+namespace rvp::cli {
+namespace {
+
+void diagnose_help(std::ostream& out) {
+  out << "usage: rvplayer diagnose LOG --model FILE --out DIR [--scenario FILE] [--accident FILE]\n"
+         "                       [--threads N] [--seed N] [--max-replays N]\n\n"
+         "Finds the root cause of the accident recorded in LOG (onboard.rvlog of `rvplayer fly --model`):\n"
+         "replays the mission; if the vanilla replay reproduces the accident, searches (NSGA-II) for the\n"
+         "smallest set of recorded events to disable / safety-check thresholds to change that avoids it\n"
+         "(or reports an external disturbance); otherwise validates the sensors along the state\n"
+         "computation graph to find the spoofed one(s) and the spoofing start time. Prints progress and\n"
+         "the verdict line; writes DIR/report.json and DIR/report.html.\n\n"
+         "options:\n"
+         "  --model FILE     the identified model the vehicle ran (`rvplayer sysid`)\n"
+         "  --scenario FILE  accident definition, planned mission and obstacle map of the site\n"
+         "  --accident FILE  accident.json (default: accident.json next to LOG, if present)\n"
+         "  --threads N      parallel replays (default 2)\n"
+         "  --seed N         search seed (default 1)\n"
+         "  --max-replays N  replay budget of the what-if search (default 300)\n\n"
+         "exit status: 0 diagnosed, 1 bad input or I/O error, 2 usage error\n\n"
+         "example:\n"
+         "  rvplayer diagnose out/mot/onboard.rvlog --model quad.model --scenario scenarios/motivating_example.txtpb --out out/mot_diag\n";
+}
+
+int diagnose_run(const std::vector<std::string>& args) {
+  std::string log_path, model_path, out_dir, scenario_path, accident_path;
+  rvp::forensics::DiagnosisOptions opt;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError{a + " needs a value"};
+      return args[++i];
+    };
+    if (a == "--model") model_path = value();
+    else if (a == "--out") out_dir = value();
+    else if (a == "--scenario") scenario_path = value();
+    else if (a == "--accident") accident_path = value();
+    else if (a == "--threads") opt.threads = static_cast<unsigned>(parse_int(a, value()));
+    else if (a == "--seed") opt.seed = parse_u64(a, value());
+    else if (a == "--max-replays") opt.max_replays = static_cast<size_t>(parse_int(a, value()));
+    else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option '" + a + "'"};
+    else if (log_path.empty()) log_path = a;
+    else throw UsageError{"only one LOG, got a second: '" + a + "'"};
+  }
+  if (log_path.empty()) throw UsageError{"missing LOG (an onboard.rvlog)"};
+  if (model_path.empty()) throw UsageError{"missing --model FILE"};
+  if (out_dir.empty()) throw UsageError{"missing --out DIR"};
+  if (accident_path.empty()) {
+    const auto guess = std::filesystem::path(log_path).parent_path() / "accident.json";
+    if (std::filesystem::exists(guess)) accident_path = guess.string();
+  }
+
+  rvp::replay::ReplayInput in;
+  try {
+    const rvp::logfile::LogFile log = rvp::logfile::load_log(log_path);
+    in = rvp::replay::replay_input_from_log(log, rvp::logfile::load_model_file(model_path));
+    if (!scenario_path.empty()) {
+      in.accident = rvp::replay::accident_spec_from(rvp::fieldsim::load_scenario_file(scenario_path));
+    }
+    if (!accident_path.empty()) rvp::replay::read_accident_json(accident_path, &in.accident);
+  } catch (const std::exception& e) {
+    std::cerr << "rvplayer diagnose: " << e.what() << "\n";
+    return kExitFailure;
+  }
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const size_t budget = opt.max_replays + 8;
+  opt.progress = [tty, budget](size_t replays, int best, const std::string& phase) {
+    const size_t filled = std::min<size_t>(30, replays * 30 / budget);
+    const std::string bar = std::string(filled, '#') + std::string(30 - filled, '.');
+    const std::string best_s = best < 0 ? "-" : std::to_string(best);
+    std::fprintf(stderr, tty ? "\r[%s] %4zu replays  best changes %s  %-40s" : "[%s] %zu replays  best changes %s  %s\n",
+                 bar.c_str(), replays, best_s.c_str(), phase.c_str());
+  };
+  const rvp::forensics::Diagnosis d = rvp::forensics::diagnose(in, opt);
+  if (tty) std::fprintf(stderr, "\n");
+  rvp::report::write_diagnosis_report(d, in, log_path, out_dir);
+  std::printf("%s\n", d.verdict.c_str());
+  std::printf("%zu replays in %.1f s; report: %s/report.html\n", d.replays, d.wall_s, out_dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+const Command& diagnose_command() {
+  static const Command c{"diagnose", "find the root cause of a recorded accident (what-if replays); write a report",
+                         diagnose_help, diagnose_run};
+  return c;
+}
+
+}  // namespace rvp::cli
