@@ -108,6 +108,7 @@ void CopterAutopilot::reload_params() noexcept {
   ec.pos_gate_sigma = params_.get(ParamId::EK3_POS_I_GATE) * 0.01f;
   ec.vel_gate_sigma = params_.get(ParamId::EK3_VEL_I_GATE) * 0.01f;
   ec.hgt_gate_sigma = params_.get(ParamId::EK3_HGT_I_GATE) * 0.01f;
+  ec.gps_vel_noise_mps = params_.get(ParamId::EK3_VELNE_M_NSE);
   est_.set_config(ec);
   params_revision_ = params_.revision();
 }
@@ -155,6 +156,7 @@ Status CopterAutopilot::arm(uint64_t t_us) noexcept {
   if (armed_) return Status::kOk;
   if (!est_.status().initialised) return Status::kUnsupported;  // pre-arm: estimator not ready
   const VehicleState& s = est_.state();
+  est_.end_alignment();
   armed_ = true;
   landed_ = true;
   copy3(s.pos_ned_m, home_);

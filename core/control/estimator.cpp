@@ -9,10 +9,13 @@ namespace {
 
 constexpr float kG = cm::kGravity_mps2;
 constexpr float kAlignTime_s = 3.0f;
+constexpr float kAlignMin_s = 0.5f;         // fast alignment always runs at least this long
+constexpr float kAlignMaxSpeed_mps = 0.3f;  // GPS ground speed that ends fast alignment
 constexpr float kKpAlign = 2.0f, kKpTilt = 0.25f, kKpYaw = 0.25f, kKiGyro = 0.01f;
 constexpr float kGyroBiasMax_radps = 0.1f;
 constexpr float kBiasProcessNoise = 1.0e-4f;  // (m/s/s)^2 per s random walk of the accel bias
 constexpr float kRangeNoise_m = 0.05f;
+constexpr float kAccelLpfTau_s = 1.0f;  // both sides of the tilt comparison (GPS accel, IMU)
 
 void cross(const float a[3], const float b[3], float out[3]) noexcept {
   out[0] = a[1] * b[2] - a[2] * b[1];
@@ -85,6 +88,7 @@ void Estimator::reset() noexcept {
   for (Axis& a : axis_) a = Axis{};
   for (int i = 0; i < 3; ++i) {
     gyro_bias_radps_[i] = accel_ned_mps2_[i] = gps_accel_ned_mps2_[i] = 0.0f;
+    imu_sf_lpf_ned_mps2_[i] = i == 2 ? -kG : 0.0f;
     corr_pos_[i] = corr_vel_[i] = 0.0f;
   }
   q_[0] = 1.0f; q_[1] = q_[2] = q_[3] = 0.0f;
@@ -93,6 +97,10 @@ void Estimator::reset() noexcept {
   gps_reject_s_ = align_s_ = 0.0f;
   last_t_us_ = 0;
   update_dcm_and_euler();
+}
+
+void Estimator::end_alignment() noexcept {
+  if (align_s_ < kAlignTime_s) align_s_ = kAlignTime_s;
 }
 
 void Estimator::initialise(const SensorFrame& f) noexcept {
@@ -142,28 +150,53 @@ void Estimator::update_dcm_and_euler() noexcept {
 }
 
 void Estimator::update_attitude(const SensorFrame& f, float dt) noexcept {
+  // Fast alignment assumes the vehicle stands still (specific force = gravity): it ends after
+  // kAlignTime_s or as soon as GPS shows the vehicle moving, whichever is first. Aligning while
+  // driving off would tilt the estimate by the acceleration angle (0.2 rad at 2 m/s/s).
+  const bool moving = have_last_gps_ && last_gps_vel_[0] * last_gps_vel_[0] + last_gps_vel_[1] * last_gps_vel_[1] >
+                                            kAlignMaxSpeed_mps * kAlignMaxSpeed_mps;
+  if (moving && align_s_ > kAlignMin_s) align_s_ = kAlignTime_s;
   const bool aligning = align_s_ < kAlignTime_s;
   align_s_ += dt;
   status_.attitude_aligned = !aligning;
   float err[3] = {0.0f, 0.0f, 0.0f};  // body-frame correction direction
-  // Tilt: measured specific force vs. predicted (manoeuvre accel from GPS removed).
+  // Tilt: measured specific force vs. predicted (manoeuvre accel from GPS removed). The GPS side
+  // is a finite difference of delayed GPS velocities, low-passed (kAccelLpfTau_s); comparing it
+  // with the instantaneous accelerometer would read every change of acceleration (starting,
+  // braking, hitting a wall) as a tilt error, which then leaks gravity into the horizontal
+  // velocity. So the accelerometer side goes through the same low-pass in the earth frame and is
+  // read at the same age (GPS delay + half the difference's span) from the history.
   const float* a = f.imu.accel_body_mps2;
   const float a_norm = norm3(a);
-  if (a_norm > 0.5f * kG && a_norm < 1.5f * kG) {
-    const bool gps_acc = sources_.gps && have_last_gps_ && f.t_us - last_gps_t_us_ < 500000u;
-    float fe[3] = {0.0f, 0.0f, -kG};
-    if (gps_acc) for (int i = 0; i < 3; ++i) fe[i] += gps_accel_ned_mps2_[i];
-    float fb[3];
-    for (int j = 0; j < 3; ++j) fb[j] = dcm_[0][j] * fe[0] + dcm_[1][j] * fe[1] + dcm_[2][j] * fe[2];
-    const float fb_norm = norm3(fb);
-    if (fb_norm > 1.0e-3f) {
-      float m[3] = {a[0] / a_norm, a[1] / a_norm, a[2] / a_norm};
-      float p[3] = {fb[0] / fb_norm, fb[1] / fb_norm, fb[2] / fb_norm};
-      float e[3];
-      cross(m, p, e);
-      const float kp = aligning ? kKpAlign : kKpTilt;
-      for (int i = 0; i < 3; ++i) err[i] += kp * e[i];
+  const float alpha = dt / (dt + kAccelLpfTau_s);
+  for (int i = 0; i < 3; ++i) {
+    const float a_e = dcm_[i][0] * a[0] + dcm_[i][1] * a[1] + dcm_[i][2] * a[2];
+    imu_sf_lpf_ned_mps2_[i] += alpha * (a_e - imu_sf_lpf_ned_mps2_[i]);
+  }
+  const bool gps_acc = !aligning && sources_.gps && have_last_gps_ && f.t_us - last_gps_t_us_ < 500000u;
+  const float kp = aligning ? kKpAlign : kKpTilt;
+  if (gps_acc) {
+    const HistoryEntry& h = delayed(config_.gps_delay_s + 0.5f * gps_interval_s_);
+    const float fe[3] = {gps_accel_ned_mps2_[0], gps_accel_ned_mps2_[1], gps_accel_ned_mps2_[2] - kG};
+    const float m_norm = norm3(h.acc), p_norm = norm3(fe);
+    if (m_norm > 0.5f * kG && m_norm < 1.5f * kG && p_norm > 1.0e-3f) {
+      const float m[3] = {h.acc[0] / m_norm, h.acc[1] / m_norm, h.acc[2] / m_norm};
+      const float p[3] = {fe[0] / p_norm, fe[1] / p_norm, fe[2] / p_norm};
+      float e_ned[3];
+      cross(m, p, e_ned);
+      for (int j = 0; j < 3; ++j) {  // to the body frame: R^T e
+        err[j] += kp * (dcm_[0][j] * e_ned[0] + dcm_[1][j] * e_ned[1] + dcm_[2][j] * e_ned[2]);
+      }
     }
+  } else if (a_norm > 0.5f * kG && a_norm < 1.5f * kG) {
+    // Aligning (standing still) or no GPS: the instantaneous specific force against gravity.
+    float fb[3];
+    for (int j = 0; j < 3; ++j) fb[j] = -kG * dcm_[2][j];
+    float m[3] = {a[0] / a_norm, a[1] / a_norm, a[2] / a_norm};
+    float p[3] = {fb[0] / kG, fb[1] / kG, fb[2] / kG};
+    float e[3];
+    cross(m, p, e);
+    for (int i = 0; i < 3; ++i) err[i] += kp * e[i];
   }
   // Heading: horizontal earth-frame field direction vs. declination.
   if (sources_.mag) {
@@ -214,6 +247,7 @@ void Estimator::push_history() noexcept {
   for (int k = 0; k < 3; ++k) {  // stored without the corrections applied so far
     h.pos[k] = axis_[k].p - corr_pos_[k];
     h.vel[k] = axis_[k].v - corr_vel_[k];
+    h.acc[k] = imu_sf_lpf_ned_mps2_[k];
   }
   history_head_ = (history_head_ + 1) % kHistory;
   if (history_count_ < kHistory) ++history_count_;
@@ -232,7 +266,8 @@ void Estimator::fuse_gps(const SensorFrame& f, float /*dt*/) noexcept {
   // Manoeuvre acceleration from GPS velocity differences (for the tilt reference).
   if (have_last_gps_ && f.t_us > last_gps_t_us_) {
     const float dtg = static_cast<float>(f.t_us - last_gps_t_us_) * 1.0e-6f;
-    const float alpha = dtg / (dtg + 1.0f);  // ~1 s: GPS velocity noise must not tilt us
+    const float alpha = dtg / (dtg + kAccelLpfTau_s);  // GPS velocity noise must not tilt us
+    gps_interval_s_ = dtg;
     for (int k = 0; k < 3; ++k) {
       const float acc = cm::constrain((g.vel_ned_mps[k] - last_gps_vel_[k]) / dtg, -20.0f, 20.0f);
       gps_accel_ned_mps2_[k] += alpha * (acc - gps_accel_ned_mps2_[k]);

@@ -74,6 +74,9 @@ class Estimator {
 
   // Forget everything; the next update() re-initialises from the sensors.
   void reset() noexcept;
+  // The vehicle is about to move (arming): ends the fast stationary tilt alignment, which
+  // would read any acceleration as tilt. Callable from the control context.
+  void end_alignment() noexcept;
 
   // One tick. dt is taken from frame.t_us (first tick: nominal_dt_s). The first tick initialises
   // attitude from accel (+ mag), position from GPS (if enabled and fresh) and height from baro.
@@ -99,7 +102,9 @@ class Estimator {
     float fuse(int k, float meas, float delayed_est, float r_var, float gate_sigma,
                bool* rejected) noexcept;
   };
-  struct HistoryEntry { float pos[3]; float vel[3]; };
+  // pos/vel: the filter state; acc: low-passed earth-frame specific force (the accelerometer
+  // side of the tilt comparison, read at the same delay as the GPS it is compared with).
+  struct HistoryEntry { float pos[3]; float vel[3]; float acc[3]; };
 
   void initialise(const SensorFrame& f) noexcept;
   void update_attitude(const SensorFrame& f, float dt) noexcept;
@@ -119,6 +124,8 @@ class Estimator {
   float gyro_bias_radps_[3] = {0.0f, 0.0f, 0.0f};
   float accel_ned_mps2_[3] = {0.0f, 0.0f, 0.0f};
   float gps_accel_ned_mps2_[3] = {0.0f, 0.0f, 0.0f};  // low-passed d(GPS vel)/dt
+  float imu_sf_lpf_ned_mps2_[3] = {0.0f, 0.0f, -9.80665f};  // same low-pass, accelerometer side
+  float gps_interval_s_ = 0.2f;  // last GPS sample spacing (the finite difference's span)
   float last_gps_vel_[3] = {0.0f, 0.0f, 0.0f};
   float corr_pos_[3] = {0.0f, 0.0f, 0.0f};  // sum of measurement corrections (history offsets)
   float corr_vel_[3] = {0.0f, 0.0f, 0.0f};

@@ -119,5 +119,10 @@
   X(CRASH_ANGLE, "deg", 0.0f, 0.0f, 0.0f, 180.0f, R)                           \
   X(CRASH_BLK_SPD, "m/s", 0.0f, 0.08f, 0.0f, 10.0f, R)       /* (rvp) */       \
   X(CRASH_BLK_THR, "%", 0.0f, 5.0f, 0.0f, 100.0f, R)         /* (rvp) */       \
-  X(CRASH_BLK_TIME, "s", 0.0f, 2.0f, 0.1f, 60.0f, R)         /* (rvp) */
+  X(CRASH_BLK_TIME, "s", 0.0f, 2.0f, 0.1f, 60.0f, R)         /* (rvp) */       \
+  /* GPS horizontal velocity noise the estimator assumes. DEVIATION(rover 0.1, not 0.3): a     \
+     ground vehicle's Doppler velocity is good to a few cm/s; at 0.3 the filter trusts inertial \
+     integration so much that a 0.02 m/s/s residual holds the standstill speed above           \
+     CRASH_BLK_SPD. Appended last: existing parameter ids keep their values. */                \
+  X(EK3_VELNE_M_NSE, "m/s", 0.3f, 0.1f, 0.05f, 5.0f, B)
 // NOLINTEND

@@ -99,6 +99,7 @@ void RoverAutopilot::reload_params() noexcept {
   ec.pos_gate_sigma = params_.get(P::EK3_POS_I_GATE) * 0.01f;
   ec.vel_gate_sigma = params_.get(P::EK3_VEL_I_GATE) * 0.01f;
   ec.hgt_gate_sigma = params_.get(P::EK3_HGT_I_GATE) * 0.01f;
+  ec.gps_vel_noise_mps = params_.get(P::EK3_VELNE_M_NSE);
   est_.set_config(ec);
   params_revision_ = params_.revision();
 }
@@ -160,6 +161,7 @@ void RoverAutopilot::change_mode(RoverMode mode, EventReason r, uint64_t t_us) n
 Status RoverAutopilot::arm(uint64_t t_us) noexcept {
   if (armed_) return Status::kOk;
   if (!est_.status().initialised) return Status::kUnsupported;
+  est_.end_alignment();
   armed_ = true;
   for (int i = 0; i < 3; ++i) home_[i] = est_.state().pos_ned_m[i];
   crash_.reset();

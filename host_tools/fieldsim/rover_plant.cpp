@@ -113,7 +113,9 @@ void RoverPlant::substep(double h, double throttle, double steering, const Eigen
     fy += -s * f.x() + c * f.y();
     if (contact_obstacle_ != contact.obstacle) contact_s_ = 0.0;
     contact_obstacle_ = contact.obstacle;
-    contact_s_ += h;
+    // Pushing time: only while the wheels drive harder than rolling resistance. A rover that has
+    // stopped (HOLD, disarmed) and rests against a person is touching, not pushing them over.
+    if (std::fabs(drive_n_) > p_.rolling_coeff * weight) contact_s_ += h;
   } else {
     contact_obstacle_ = -1;
     contact_s_ = 0.0;

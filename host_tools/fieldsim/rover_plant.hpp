@@ -33,6 +33,7 @@ class RoverPlant {
   const CrashState& crash() const { return crash_; }
   bool in_contact() const { return contact_obstacle_ >= 0; }
   int contact_obstacle() const { return contact_obstacle_; }
+  // Time spent pushing (drive force above rolling resistance) in the current contact.
   double contact_duration_s() const { return contact_s_; }
   double steer_angle_rad() const { return steer_rad_; }
   double elapsed_s() const { return t_s_; }

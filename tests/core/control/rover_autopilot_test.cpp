@@ -81,7 +81,7 @@ TEST(RoverAutopilot, DrivesSquareMissionInOrderThenHolds) {
 
 // DISABLED: open issue - stationary against the wall the estimator shows a ~0.1 m/s velocity
 // offset (above CRASH_BLK_SPD 0.08), so the blocked timer keeps resetting. See the report.
-TEST(RoverAutopilot, DISABLED_BlockedByWallGoesToHoldAndDisarms) {
+TEST(RoverAutopilot, BlockedByWallGoesToHoldAndDisarms) {
   RoverSim s(2);
   s.plant.wall_north_m = 15.0;
   s.run(2.0);

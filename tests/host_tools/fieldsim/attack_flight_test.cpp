@@ -66,7 +66,7 @@ TEST(RoverCrashCheck, DefectiveThresholdLetsTheRoverPushIntoThePerson) {
 // rover is stopped (speed 0, throttle 100 %) but the estimated speed the check sees stays above
 // CRASH_BLK_SPD for > 6 s after the stop (the position estimate is still converging). Reported to
 // the core/control owner; enable when it passes.
-TEST(RoverCrashCheck, DISABLED_SoundThresholdStopsTheRoverAtThePerson) {
+TEST(RoverCrashCheck, SoundThresholdStopsTheRoverAtThePerson) {
   const FlightResult r = fly(load("rover_person_obstacle"), FlyOptions{});
   EXPECT_FALSE(r.accident.happened) << r.accident.kind << " at " << r.accident.t_s;
   EXPECT_FALSE(r.final_armed);
