@@ -170,13 +170,17 @@ void AdaptiveLogger::tick(uint64_t t_us, const SensorFrame& raw, const VehicleSt
       }
       if (phase_.step(alpha) && finite_d && (pred_finite || !cfg_.log_pred_err)) {
         log_disturbance(t_us, d, alpha);
-        if (cfg_.log_raw_sensors && raw_ok) {
+        observer_.hold(d);  // what the replayer holds from now on (step_deviation.hpp)
+        if (cfg_.log_raw_sensors && !cfg_.raw_sensors_with_state && raw_ok) {
           log_raw_sensors(t_us, raw);
         }
       }
     }
     if (state_due) {
       encode_and_push(Lane::kState, pb::RecordKind::kState, t_us, make_state_record(t_us, s));
+      if (cfg_.log_raw_sensors && cfg_.raw_sensors_with_state && raw_ok) {
+        log_raw_sensors(t_us, raw);
+      }
     }
   }
   (void)ring_.flush_gap();
@@ -202,7 +206,7 @@ AdaptiveLoggerDiagnostics AdaptiveLogger::diagnostics() const noexcept {
   return d;
 }
 
-static_assert(sizeof(AdaptiveLogger) <= 512, "AdaptiveLogger RAM budget (excluding the ring)");
+static_assert(sizeof(AdaptiveLogger) <= 576, "AdaptiveLogger RAM budget (excluding the ring)");
 static_assert(pb::kMaxFramedStateBytes <= RingRecord::kMaxPayloadBytes, "State fits a ring slot");
 static_assert(pb::kMaxFramedDisturbanceBytes <= RingRecord::kMaxPayloadBytes, "Disturbance fits a slot");
 static_assert(pb::kMaxFramedEventBytes <= RingRecord::kMaxPayloadBytes, "Event fits a ring slot");

@@ -43,7 +43,7 @@
 // Complexity: tick() O(1): one model derivative, 12 divisions, <= 3 record encodes of <= 112 B
 // (about 2x the bytes for the measuring pass) and memcpy into the ring. Worst-case tick cost and
 // RAM (measured, see `rvplayer eval log-size` / tests): host x86-64 median ~1-3 us per tick at
-// alpha = 1 (all three records); RAM: sizeof(AdaptiveLogger) <= 512 B (static_assert in the .cpp)
+// alpha = 1 (all three records); RAM: sizeof(AdaptiveLogger) <= 576 B (static_assert in the .cpp)
 // plus the LoggerRing (13 056 B) — 13.5 KiB, inside the 16 KiB M4 budget; stack < 400 B.
 #pragma once
 #include <atomic>
@@ -64,7 +64,11 @@ struct AdaptiveLoggerConfig {
   uint32_t loop_rate_hz = 400;     // f_m: 400 quad, 50 rover
   uint32_t state_rate_mhz = 2000;  // base State-record rate in millihertz (2 Hz)
   float alpha_min = 0.0f;          // floor of alpha (0: paper behaviour)
-  bool log_raw_sensors = true;     // a RawSensors record with every Disturbance record
+  bool log_raw_sensors = true;     // RawSensors records at all
+  // Where they go: false = with every Disturbance record (issue 5 wording), true = with every
+  // State record at the base rate (paper §III-B: "state information including ... sensor
+  // measurements ... with a much lower but regular frequency"). See `rvplayer eval log-size`.
+  bool raw_sensors_with_state = false;
   bool log_pred_err = false;       // the 12 E^i in each Disturbance record (+49 B)
   uint64_t boot_id = 0;            // the store's boot id (LogStore::diagnostics().boot_id)
   const char* firmware_build = nullptr;  // nullptr: core::firmware_build()

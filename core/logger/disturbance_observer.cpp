@@ -1,21 +1,17 @@
 #include "core/logger/disturbance_observer.hpp"
 
-#include "core/math/basic.hpp"
 
 namespace rvp::core {
 namespace {
 
-// StateIndex entries the rover model predicts: pos N E, vel N E, yaw, yaw rate.
-constexpr bool kRoverStateUsed[kLoggedStateCount] = {true,  true,  false, true,  true,  false,
-                                                     false, false, true,  false, false, true};
-
-void flatten(const VehicleState& s, float out[kLoggedStateCount]) noexcept {
-  for (int i = 0; i < 3; ++i) {
-    out[i] = s.pos_ned_m[i];
-    out[3 + i] = s.vel_ned_mps[i];
-    out[6 + i] = s.euler_rad[i];
-    out[9 + i] = s.rates_body_radps[i];
+model::ModelVehicle model_vehicle(pb::VehicleType v) noexcept {
+  switch (v) {
+    case pb::VehicleType::kQuad: return model::ModelVehicle::kQuad;
+    case pb::VehicleType::kRover: return model::ModelVehicle::kRover;
+    case pb::VehicleType::kUnknown:
+    case pb::VehicleType::kCar: break;
   }
+  return model::ModelVehicle::kUnknown;
 }
 
 }  // namespace
@@ -43,36 +39,14 @@ DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const Act
   DisturbanceEstimate est{};
   if (has_prev_) {
     const ActuatorCommand z = lag_.push(prev_u_);
-    const VehicleState d = derivative(prev_s_, z);
-    // Prediction s^(t): the explicit-Euler step of quad_step / rover_step, written out so the
-    // derivative is evaluated once and shared with Eq. 3.
-    VehicleState pred{};
+    const StepDeviation dev =
+        step_deviation(model_vehicle(model_.vehicle), prev_s_, derivative(prev_s_, z), s, held_, dt_s_, inv_dt_);
     for (int i = 0; i < 3; ++i) {
-      pred.pos_ned_m[i] = prev_s_.pos_ned_m[i] + dt_s_ * d.pos_ned_m[i];
-      pred.vel_ned_mps[i] = prev_s_.vel_ned_mps[i] + dt_s_ * d.vel_ned_mps[i];
-      pred.euler_rad[i] = prev_s_.euler_rad[i] + dt_s_ * d.euler_rad[i];
-      pred.rates_body_radps[i] = prev_s_.rates_body_radps[i] + dt_s_ * d.rates_body_radps[i];
-      est.lin_accel_ned_mps2[i] = (s.vel_ned_mps[i] - prev_s_.vel_ned_mps[i]) * inv_dt_ - d.vel_ned_mps[i];
-      est.ang_accel_body_radps2[i] =
-          (s.rates_body_radps[i] - prev_s_.rates_body_radps[i]) * inv_dt_ - d.rates_body_radps[i];
+      est.lin_accel_ned_mps2[i] = dev.d.lin_accel_ned_mps2[i];
+      est.ang_accel_body_radps2[i] = dev.d.ang_accel_body_radps2[i];
     }
-    float now[kLoggedStateCount];
-    float predicted[kLoggedStateCount];
-    flatten(s, now);
-    flatten(pred, predicted);
     for (uint32_t i = 0; i < kLoggedStateCount; ++i) {
-      est.pred_err[i] = math::fabs(now[i] - predicted[i]);
-    }
-    est.pred_err[8] = math::fabs(math::wrap_pi(now[8] - predicted[8]));  // yaw across +-pi
-    if (model_.vehicle == pb::VehicleType::kRover) {
-      for (uint32_t i = 0; i < kLoggedStateCount; ++i) {
-        if (!kRoverStateUsed[i]) {
-          est.pred_err[i] = 0.0f;
-        }
-      }
-      est.lin_accel_ned_mps2[2] = 0.0f;
-      est.ang_accel_body_radps2[0] = 0.0f;
-      est.ang_accel_body_radps2[1] = 0.0f;
+      est.pred_err[i] = dev.e[i];
     }
     est.valid = true;
   }
@@ -80,6 +54,13 @@ DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const Act
   prev_u_ = u;
   has_prev_ = true;
   return est;
+}
+
+void DisturbanceObserver::hold(const DisturbanceEstimate& d) noexcept {
+  for (int i = 0; i < 3; ++i) {
+    held_.lin_accel_ned_mps2[i] = d.lin_accel_ned_mps2[i];
+    held_.ang_accel_body_radps2[i] = d.ang_accel_body_radps2[i];
+  }
 }
 
 }  // namespace rvp::core

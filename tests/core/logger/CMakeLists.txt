@@ -6,3 +6,7 @@ rvp_add_gtest(core_logger_priority_ring_test SOURCES priority_ring_test.cpp LIBS
 # under the host-tsan preset.
 rvp_add_gtest(core_logger_priority_ring_stress_test SOURCES priority_ring_stress_test.cpp
   LIBS rvp_core rvp_warnings Threads::Threads HOST_ONLY LABELS stress tsan)
+# The adaptive logger (portable: host and Cortex-A7).
+rvp_add_gtest(core_logger_rate_policy_test SOURCES rate_policy_test.cpp LIBS rvp_core rvp_warnings)
+rvp_add_gtest(core_logger_disturbance_observer_test SOURCES disturbance_observer_test.cpp LIBS rvp_core rvp_warnings)
+rvp_add_gtest(core_logger_adaptive_logger_test SOURCES adaptive_logger_test.cpp LIBS rvp_core rvp_warnings)

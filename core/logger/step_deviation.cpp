@@ -1,0 +1,58 @@
+#include "core/logger/step_deviation.hpp"
+
+#include "core/math/basic.hpp"
+
+namespace rvp::core {
+namespace {
+
+void flatten(const VehicleState& s, float out[kStepStateCount]) noexcept {
+  for (int i = 0; i < 3; ++i) {
+    out[i] = s.pos_ned_m[i];
+    out[3 + i] = s.vel_ned_mps[i];
+    out[6 + i] = s.euler_rad[i];
+    out[9 + i] = s.rates_body_radps[i];
+  }
+}
+
+}  // namespace
+
+StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
+                             const VehicleState& now, const HeldDisturbance& held, float dt_s,
+                             float rate_hz) noexcept {
+  StepDeviation out{};
+  VehicleState pred{};
+  for (int i = 0; i < 3; ++i) {
+    // The model's Euler step, then the held disturbance's share of the velocity and rate
+    // increments — the replayer's VirtualVehicle::step in the same operation order.
+    pred.pos_ned_m[i] = prev.pos_ned_m[i] + dt_s * deriv_m.pos_ned_m[i];
+    pred.vel_ned_mps[i] = prev.vel_ned_mps[i] + dt_s * deriv_m.vel_ned_mps[i];
+    pred.euler_rad[i] = prev.euler_rad[i] + dt_s * deriv_m.euler_rad[i];
+    pred.rates_body_radps[i] = prev.rates_body_radps[i] + dt_s * deriv_m.rates_body_radps[i];
+    pred.vel_ned_mps[i] += dt_s * held.lin_accel_ned_mps2[i];
+    pred.rates_body_radps[i] += dt_s * held.ang_accel_body_radps2[i];
+    out.d.lin_accel_ned_mps2[i] = (now.vel_ned_mps[i] - prev.vel_ned_mps[i]) * rate_hz - deriv_m.vel_ned_mps[i];
+    out.d.ang_accel_body_radps2[i] =
+        (now.rates_body_radps[i] - prev.rates_body_radps[i]) * rate_hz - deriv_m.rates_body_radps[i];
+  }
+  float measured[kStepStateCount];
+  float predicted[kStepStateCount];
+  flatten(now, measured);
+  flatten(pred, predicted);
+  for (uint32_t i = 0; i < kStepStateCount; ++i) {
+    out.e[i] = math::fabs(measured[i] - predicted[i]);
+  }
+  out.e[8] = math::fabs(math::wrap_pi(measured[8] - predicted[8]));  // yaw across +-pi
+  if (vehicle == model::ModelVehicle::kRover) {
+    for (uint32_t i = 0; i < kStepStateCount; ++i) {
+      if (!model::model_uses_state(vehicle, static_cast<int>(i))) {
+        out.e[i] = 0.0f;
+      }
+    }
+    out.d.lin_accel_ned_mps2[2] = 0.0f;
+    out.d.ang_accel_body_radps2[0] = 0.0f;
+    out.d.ang_accel_body_radps2[1] = 0.0f;
+  }
+  return out;
+}
+
+}  // namespace rvp::core

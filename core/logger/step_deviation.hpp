@@ -1,0 +1,57 @@
+// step_deviation: one control step's disturbance estimate (paper Eq. 3) and prediction deviation
+// E^i (Eq. 4-5) — THE definition shared by the on-board logger (DisturbanceObserver) and sysid's
+// E_max profiling (host_tools/sysid/model_evaluation.cpp), so E_max and E are the same quantity.
+//
+//   d^(t)   = (v(t) - v(t-1)) / dt - v_dot_m(s(t-1), z(t))        linear, NED   (Eq. 3)
+//             (w(t) - w(t-1)) / dt - w_dot_m(s(t-1), z(t))        angular, body
+//   s^(t)   = step(s(t-1), z(t)) + dt * [0, d_held_lin, 0, d_held_ang]   (explicit Euler)
+//   E^i(t)  = |s^i(t) - s^i(t)|    (yaw difference wrapped to (-pi, pi])
+//
+// OUR READING OF EQ. 4-5: the point of adaptive logging is that the replayer regenerates what it
+// can predict, and the replayer predicts with the model PLUS the most recently logged disturbance
+// (zero-order hold, paper Algorithm 1; host_tools/replay/virtual_vehicle.cpp adds dt * d to the
+// velocity and rate increments exactly as above). So the deviation that decides the rate is the
+// one between the measured state and THAT prediction: d_held = the last d^ the logger logged. A
+// steady wind is then predictable once it has been logged; only changes of the disturbance (gusts,
+// turbulence, attacks), estimator corrections the model cannot explain, and model error raise
+// alpha. In velocity and rates E^i = dt * |d^(t) - d_held| up to rounding; position and attitude
+// (one Euler step from s(t-1)) do not depend on d_held. With d_held = 0 this is the plain
+// one-step deviation |s(t) - step(s(t-1), z(t))|.
+// Sysid profiles E_max at full rate: d_held(t) = d^(t-1), the smallest deviation the logger can
+// see (at alpha = 1 every d^ is logged); a held sample older than one tick only deviates more,
+// which is what raises alpha when the disturbance changes.
+//
+// `deriv_m` is the model derivative f(s(t-1), z(t)) (model::quad_derivative / rover_derivative /
+// model_derivative), fed as core/model/command_lag.hpp prescribes. Rover: states the rover model
+// does not predict (model::model_uses_state) have E^i = 0 and the planar-only disturbance
+// components (linear D, angular p q) are 0 — the replayer zeroes the same ones.
+// float32, core/math only: bit-identical on every target. Complexity O(12) / Allocates no /
+// Callable from any context.
+#pragma once
+#include <cstdint>
+
+#include "core/control/vehicle_state.hpp"
+#include "core/model/identified_model.hpp"
+
+namespace rvp::core {
+
+inline constexpr uint32_t kStepStateCount = 12;  // StateIndex order (common.proto)
+
+// The disturbance the replayer currently holds (NED linear, body angular).
+struct HeldDisturbance {
+  float lin_accel_ned_mps2[3];
+  float ang_accel_body_radps2[3];
+};
+
+struct StepDeviation {
+  HeldDisturbance d;              // d^(t), Eq. 3
+  float e[kStepStateCount];       // E^i(t) against model + held disturbance
+};
+
+// dt_s: the tick period; rate_hz: 1 / dt_s as the caller holds it exactly (the loop rate), used to
+// scale the finite difference.
+StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
+                             const VehicleState& now, const HeldDisturbance& held, float dt_s,
+                             float rate_hz) noexcept;
+
+}  // namespace rvp::core
