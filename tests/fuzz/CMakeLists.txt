@@ -10,3 +10,11 @@ add_executable(hil_streams_fuzz hil_streams_fuzz.cpp)
 target_link_libraries(hil_streams_fuzz PRIVATE rvp_core rvp_platform_linux)
 target_compile_options(hil_streams_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(hil_streams_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# Scenario files (host_tools/fieldsim/scenario_loader). Corpus: the shipped scenarios/ files, e.g.
+# `mkdir corpus && cp ../../../scenarios/*.txtpb corpus/ && ./scenario_loader_fuzz corpus -max_total_time=60`.
+add_executable(scenario_loader_fuzz scenario_loader_fuzz.cpp ${CMAKE_SOURCE_DIR}/host_tools/fieldsim/scenario_loader.cpp)
+target_link_libraries(scenario_loader_fuzz PRIVATE rvp_proto_host)
+target_include_directories(scenario_loader_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
