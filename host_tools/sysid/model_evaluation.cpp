@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/logger/step_deviation.hpp"
 #include "core/math/basic.hpp"
 #include "host_tools/sysid/lagged_commands.hpp"
 
@@ -48,11 +49,22 @@ TraceEvaluation evaluate_trace(const rvp::core::model::IdentifiedModel& m, const
   std::vector<StateArray> raw(n);
   ev.state.resize(n);
   ev.one_step.assign(n, StateArray{});
+  ev.logger_e.assign(n, StateArray{});
+  const auto rate_hz = static_cast<float>(std::lround(1.0 / t.dt_s()));
+  rvp::core::HeldDisturbance held{};  // d̂(k−1): what a full-rate logger last logged
   for (size_t k = 0; k < n; ++k) {
     const VehicleState& s = t.samples[k].est;
     raw[k] = to_array(rvp::core::model::model_derivative(m, s, z[k]));
     ev.state[k] = to_array(s);
-    if (k == 0 || !ev.measured.valid[k]) continue;
+    if (k == 0) continue;
+    const rvp::core::StepDeviation dev = rvp::core::step_deviation(
+        m.vehicle, t.samples[k - 1].est, rvp::core::model::model_derivative(m, t.samples[k - 1].est, z[k]), s, held,
+        dt, rate_hz);
+    if (k >= 2) {
+      for (size_t i = 0; i < 12; ++i) ev.logger_e[k][i] = dev.e[i];
+    }
+    held = dev.d;
+    if (!ev.measured.valid[k]) continue;
     const StateArray pred = to_array(rvp::core::model::model_step(m, t.samples[k - 1].est, z[k], dt));
     for (size_t i = 0; i < 12; ++i) {
       double e = ev.state[k][i] - pred[i];
@@ -88,7 +100,7 @@ StateStats pooled_stats(rvp::core::model::ModelVehicle v, const std::vector<Trac
         se_step += e.one_step[k][ii] * e.one_step[k][ii];
         lo = std::min(lo, e.state[k][ii]);
         hi = std::max(hi, e.state[k][ii]);
-        dev.push_back(e.one_step[k][ii]);
+        dev.push_back(e.logger_e[k][ii]);
       }
     }
     st.samples = dev.size();

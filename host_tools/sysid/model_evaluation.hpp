@@ -1,8 +1,10 @@
 // Model evaluation over profile traces: the model's derivative ṡ_m against the measured ṡ
-// (R² per state, the residual d̂ = ṡ − ṡ_m of paper Eq. 3), and the one-step prediction deviation
-// E^i(t) = |s^i(t) − ŝ^i(t)| with ŝ(t) = step(s(t−1), z(t)) (yaw wrapped), from which
-// E_max^i = Q3 + 1.5·IQR (paper Eq. 5 inputs) and the NRMSE are computed. The model is fed
-// exactly as core/model/command_lag.hpp prescribes. Host only.
+// (R² per state, the residual d̂ = ṡ − ṡ_m of paper Eq. 3), the one-step prediction deviation
+// |s^i(t) − ŝ^i(t)| with ŝ(t) = step(s(t−1), z(t)) (yaw wrapped) for the NRMSE, and the logger's
+// E^i(t) for E_max^i = Q3 + 1.5·IQR (paper Eq. 5 inputs): computed by the SAME core function the
+// on-board logger uses (core/logger/step_deviation.hpp: model + held disturbance, here held =
+// d̂(t−1), i.e. the logger at full rate), so E_max and the logger's E are one quantity. The model
+// is fed exactly as core/model/command_lag.hpp prescribes. Host only.
 // Complexity O(samples · log samples) (quartiles sort) / Allocates per trace / any thread.
 #pragma once
 #include <array>
@@ -18,7 +20,8 @@ struct TraceEvaluation {
   const ProfileTrace* trace = nullptr;
   MeasuredDerivative measured;
   std::vector<StateArray> model;     // ṡ_m, smoothed like the measurement
-  std::vector<StateArray> one_step;  // E^i per tick (0 where not valid)
+  std::vector<StateArray> one_step;  // |s − step(s(t−1), z(t))| per tick (0 where not valid)
+  std::vector<StateArray> logger_e;  // E^i as the logger computes it (step_deviation.hpp)
   std::vector<StateArray> state;     // s (for NRMSE ranges)
 };
 
