@@ -6,8 +6,8 @@
 namespace rvp::core::model {
 
 std::array<float, RoverCoefficients::kCount> RoverCoefficients::to_array() const noexcept {
-  return {throttle_accel_mps2, drag_per_s,     lateral_damping_per_s, steer_yaw_accel_radpm,
-          yaw_damping_per_s,   throttle_lag_s, steer_lag_s};
+  return {throttle_accel_mps2, drag_per_s,       lateral_damping_per_s,    steer_yaw_accel_radps2,
+          yaw_damping_mps2,    understeer_damping_per_m, throttle_lag_s, steer_lag_s};
 }
 
 RoverCoefficients RoverCoefficients::from_array(const std::array<float, kCount>& a) noexcept {
@@ -15,10 +15,11 @@ RoverCoefficients RoverCoefficients::from_array(const std::array<float, kCount>&
   c.throttle_accel_mps2 = a[0];
   c.drag_per_s = a[1];
   c.lateral_damping_per_s = a[2];
-  c.steer_yaw_accel_radpm = a[3];
-  c.yaw_damping_per_s = a[4];
-  c.throttle_lag_s = a[5];
-  c.steer_lag_s = a[6];
+  c.steer_yaw_accel_radps2 = a[3];
+  c.yaw_damping_mps2 = a[4];
+  c.understeer_damping_per_m = a[5];
+  c.throttle_lag_s = a[6];
+  c.steer_lag_s = a[7];
   return c;
 }
 
@@ -27,6 +28,13 @@ RoverBodyVelocity rover_body_velocity(const VehicleState& s) noexcept {
   const float sy = yaw.sin, cy = yaw.cos;
   const float vn = s.vel_ned_mps[0], ve = s.vel_ned_mps[1];
   return {vn * cy + ve * sy, ve * cy - vn * sy};
+}
+
+float rover_yaw_accel(const RoverCoefficients& c, float forward_mps, float steering, float r_radps) noexcept {
+  const float speed = math::fabs(forward_mps);
+  const float v_bar = speed > kRoverModelMinSpeed_mps ? speed : kRoverModelMinSpeed_mps;
+  return (c.steer_yaw_accel_radps2 * forward_mps * steering - c.yaw_damping_mps2 * r_radps) / v_bar -
+         c.understeer_damping_per_m * speed * r_radps;
 }
 
 VehicleState rover_derivative(const RoverCoefficients& c, const VehicleState& s,
@@ -48,7 +56,7 @@ VehicleState rover_derivative(const RoverCoefficients& c, const VehicleState& s,
   d.vel_ned_mps[0] = acc_f * cy - acc_l * sy - r * (b.forward_mps * sy + b.lateral_mps * cy);
   d.vel_ned_mps[1] = acc_f * sy + acc_l * cy + r * (b.forward_mps * cy - b.lateral_mps * sy);
   d.euler_rad[2] = r;
-  d.rates_body_radps[2] = c.steer_yaw_accel_radpm * b.forward_mps * steering - c.yaw_damping_per_s * r;
+  d.rates_body_radps[2] = rover_yaw_accel(c, b.forward_mps, steering, r);
   return d;
 }
 

@@ -4,12 +4,18 @@
 //
 //   v̇_f = k_thr·throttle − c_f·v_f
 //   v̇_l = −c_l·v_l
-//   ṙ   = k_str·v_f·steering − c_r·r          (yaw acceleration grows with speed, as a bicycle's)
+//   ṙ   = (k_str·v_f·steering − c_r·r) / v̄ − c_u·|v_f|·r,     v̄ = max(|v_f|, kRoverModelMinSpeed_mps)
 //
-// and the NED velocity derivative follows from rotating the body accelerations and adding the
-// frame-rotation terms. Simpler than the field simulator's plant on purpose (no tyre slip model,
-// no steering rate limit, no rolling-friction sign term). Throttle and steering are fed through
-// CommandLag (command_lag.hpp) with throttle_lag_s / steer_lag_s, not raw.
+// The yaw equation is a single-track (bicycle) model with linear tyres whose side slip is
+// eliminated as quasi-steady: above v̄'s floor the steering moment is speed-independent (k_str),
+// the tyres' yaw damping falls as 1/v (c_r) and the slip the turn needs adds the c_u·v term. Its
+// steady turn is r = (k_str/c_r)·v·steering / (1 + (c_u/c_r)·v²): the kinematic bicycle
+// v·δ/L at low speed, understeering at speed. Below the floor the division is by the constant
+// v̄, so a stopped rover does not turn. The NED velocity derivative follows from rotating the
+// body accelerations and adding the frame-rotation terms. Simpler than the field simulator's
+// plant on purpose (no tyre saturation, no lateral-slip state, no steering rate limit, no
+// rolling-friction sign term). Throttle and steering are fed through CommandLag
+// (command_lag.hpp) with throttle_lag_s / steer_lag_s, not raw.
 //
 // float32 only, no libm, -ffp-contract=off: bit-identical on every target.
 // Complexity O(1) per call / Allocates no / Callable from the control context.
@@ -23,19 +29,24 @@
 
 namespace rvp::core::model {
 
+// Floor of v̄ in the yaw equation: the model's domain is a moving rover (sysid fits forward speeds
+// above this); below it the yaw dynamics are scaled as at this speed, so they stay bounded.
+inline constexpr float kRoverModelMinSpeed_mps = 0.5f;
+
 struct RoverCoefficients {
   float throttle_accel_mps2 = 0.0f;  // k_thr
   float drag_per_s = 0.0f;           // c_f
   float lateral_damping_per_s = 0.0f;  // c_l
-  float steer_yaw_accel_radpm = 0.0f;  // k_str: rad/s² per (m/s of forward speed · unit steering)
-  float yaw_damping_per_s = 0.0f;      // c_r
+  float steer_yaw_accel_radps2 = 0.0f;  // k_str: yaw acceleration per unit steering (moving)
+  float yaw_damping_mps2 = 0.0f;        // c_r: yaw-rate damping is c_r / v̄ per second
+  float understeer_damping_per_m = 0.0f;  // c_u: yaw-rate damping c_u·|v_f| per second
   float throttle_lag_s = 0.0f;  // CommandLag time constant of motor[0] (0 = one-tick delay only)
   float steer_lag_s = 0.0f;     // CommandLag time constant of motor[1]
 
-  static constexpr std::size_t kCount = 7;
+  static constexpr std::size_t kCount = 8;
   static constexpr std::array<const char*, kCount> kNames = {
-      "throttle_accel_mps2", "drag_per_s",     "lateral_damping_per_s", "steer_yaw_accel_radpm",
-      "yaw_damping_per_s",   "throttle_lag_s", "steer_lag_s"};
+      "throttle_accel_mps2", "drag_per_s",     "lateral_damping_per_s",    "steer_yaw_accel_radps2",
+      "yaw_damping_mps2",    "understeer_damping_per_m", "throttle_lag_s", "steer_lag_s"};
   std::array<float, kCount> to_array() const noexcept;
   static RoverCoefficients from_array(const std::array<float, kCount>& a) noexcept;
 };
@@ -46,6 +57,9 @@ struct RoverBodyVelocity {
   float lateral_mps;
 };
 RoverBodyVelocity rover_body_velocity(const VehicleState& s) noexcept;
+
+// The yaw equation's ṙ for forward speed, (lagged, clamped) steering and yaw rate.
+float rover_yaw_accel(const RoverCoefficients& c, float forward_mps, float steering, float r_radps) noexcept;
 
 // ṡ in a VehicleState (pos holds ṗ, vel holds v̇_ned, euler[2] holds ψ̇, rates[2] holds ṙ; the
 // out-of-plane entries are zero).

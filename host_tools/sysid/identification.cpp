@@ -230,8 +230,9 @@ std::vector<RoverTick> rover_ticks(const FitTrace& f, float thr_lag_s, float str
   return out;
 }
 
-// Body-frame columns (smoothed): forward target, lateral target, throttle, v_f, v_l, v_f·steer, r.
-constexpr size_t kRoverCols = 7;
+// Body-frame columns (smoothed): forward target, lateral target, throttle, v_f, v_l, and the yaw
+// equation's regressors v_f·steer/v̄, r/v̄, |v_f|·r (rover_model.hpp).
+constexpr size_t kRoverCols = 8;
 
 Columns<kRoverCols> rover_columns(const FitTrace& f, float thr_lag_s, float str_lag_s) {
   const std::vector<RoverTick> ticks = rover_ticks(f, thr_lag_s, str_lag_s);
@@ -241,8 +242,9 @@ Columns<kRoverCols> rover_columns(const FitTrace& f, float thr_lag_s, float str_
     const RoverTick& t = ticks[k];
     // Measured body accelerations relative to the rotating frame: v̇_f = f_x + r·v_l, v̇_l = f_y − r·v_f.
     const double fx = s.accel_mps2[0], fy = s.accel_mps2[1];
+    const double v_bar = std::max(std::fabs(t.v_f), static_cast<double>(rvp::core::model::kRoverModelMinSpeed_mps));
     cols[k] = {fx + t.r * t.v_l, fy - t.r * t.v_f, t.z_thr, t.v_f, t.v_l,
-               t.v_f * t.z_str, t.r};
+               t.v_f * t.z_str / v_bar, t.r / v_bar, std::fabs(t.v_f) * t.r};
   }
   smooth_columns(cols, f.measured.filter_width);
   return cols;
@@ -253,7 +255,7 @@ struct RoverFit {
 };
 
 RoverFit fit_rover(const std::vector<FitTrace>& fit, double thr_lag, double str_lag) {
-  LeastSquares fwd(2, 1), lat(1, 1), yaw(2, 1);
+  LeastSquares fwd(2, 1), lat(1, 1), yaw(3, 1);
   for (const FitTrace& f : fit) {
     const Columns<kRoverCols> cols = rover_columns(f, static_cast<float>(thr_lag), static_cast<float>(str_lag));
     for (size_t k = 0; k < cols.size(); ++k) {
@@ -261,14 +263,14 @@ RoverFit fit_rover(const std::vector<FitTrace>& fit, double thr_lag, double str_
       const auto& c = cols[k];
       const double rf[2] = {c[2], -c[3]};
       const double rl[1] = {-c[4]};
-      const double ry[2] = {c[5], -c[6]};
+      const double ry[3] = {c[5], -c[6], -c[7]};
       fwd.add_row(0, rf, c[0]);
       lat.add_row(0, rl, c[1]);
       yaw.add_row(0, ry, f.measured.d[k][11]);
     }
   }
   return {fwd.solve({"throttle_accel_mps2", "drag_per_s"}), lat.solve({"lateral_damping_per_s"}),
-          yaw.solve({"steer_yaw_accel_radpm", "yaw_damping_per_s"})};
+          yaw.solve({"steer_yaw_accel_radps2", "yaw_damping_mps2", "understeer_damping_per_m"})};
 }
 
 IdentifiedModel identify_rover(const std::vector<FitTrace>& fit, IdentificationReport* rep) {
@@ -286,9 +288,15 @@ IdentifiedModel identify_rover(const std::vector<FitTrace>& fit, IdentificationR
   RoverCoefficients& c = m.rover;
   c.throttle_accel_mps2 = static_cast<float>(r.fwd.x[0]);
   c.drag_per_s = static_cast<float>(r.fwd.x[1]);
-  c.lateral_damping_per_s = static_cast<float>(r.lat.x[0]);
-  c.steer_yaw_accel_radpm = static_cast<float>(r.yaw.x[0]);
-  c.yaw_damping_per_s = static_cast<float>(r.yaw.x[1]);
+  // Lateral slip: the estimated lateral velocity is dominated by the estimator's heading error
+  // (a degree of yaw error at 3 m/s is 0.05 m/s, more than the tyres' real side slip), so the
+  // traces cannot excite c_l; an unconstrained fit lands anywhere near 0, even below it. A
+  // negative damping is unphysical (slip would grow), so c_l is bounded below by 0: the physical
+  // prior "lateral velocity is not predicted to change in the body frame" when the data has no say.
+  c.lateral_damping_per_s = static_cast<float>(std::max(0.0, r.lat.x[0]));
+  c.steer_yaw_accel_radps2 = static_cast<float>(r.yaw.x[0]);
+  c.yaw_damping_mps2 = static_cast<float>(r.yaw.x[1]);
+  c.understeer_damping_per_m = static_cast<float>(r.yaw.x[2]);
   c.throttle_lag_s = static_cast<float>(thr_lag);
   c.steer_lag_s = static_cast<float>(str_lag);
   return m;

@@ -244,8 +244,9 @@ void model_group(Digest& d) {
   rc.throttle_accel_mps2 = 3.1f;
   rc.drag_per_s = 1.4f;
   rc.lateral_damping_per_s = 7.0f;
-  rc.steer_yaw_accel_radpm = 1.9f;
-  rc.yaw_damping_per_s = 3.8f;
+  rc.steer_yaw_accel_radps2 = 1.9f;
+  rc.yaw_damping_mps2 = 3.8f;
+  rc.understeer_damping_per_m = 0.2f;
   VehicleState r{};
   for (int i = 0; i < 3000; ++i) {
     const ActuatorCommand u{{rng.uniform(-0.2f, 0.8f), rng.uniform(-1.0f, 1.0f), 0.0f, 0.0f}};

@@ -115,8 +115,9 @@ RoverCoefficients rover_coefficients() {
   c.throttle_accel_mps2 = 3.0f;
   c.drag_per_s = 1.5f;
   c.lateral_damping_per_s = 8.0f;
-  c.steer_yaw_accel_radpm = 2.0f;
-  c.yaw_damping_per_s = 4.0f;
+  c.steer_yaw_accel_radps2 = 2.0f;
+  c.yaw_damping_mps2 = 4.0f;
+  c.understeer_damping_per_m = 0.5f;
   return c;
 }
 
@@ -147,7 +148,8 @@ TEST(RoverModel, SteadyTurnKeepsSpeedInBodyFrame) {
   const RoverBodyVelocity b = rover_body_velocity(s);
   EXPECT_NEAR(b.forward_mps, 1.0f, 0.02f);
   EXPECT_NEAR(b.lateral_mps, 0.0f, 0.05f);
-  EXPECT_NEAR(s.rates_body_radps[2], c.steer_yaw_accel_radpm * b.forward_mps * 0.3f / c.yaw_damping_per_s, 0.01f);
+  const float v = b.forward_mps;  // steady turn of the yaw equation (rover_model.hpp)
+  EXPECT_NEAR(s.rates_body_radps[2], c.steer_yaw_accel_radps2 * v * 0.3f / (c.yaw_damping_mps2 + c.understeer_damping_per_m * v * v), 0.01f);
 }
 
 }  // namespace

@@ -149,15 +149,20 @@ TEST(RoverSysid, HeldOutAccelerationsExplainedPerAxis) {
 
 TEST(RoverSysid, SteeringGainMatchesTheBicycleGeometry) {
   // Steady turn of a kinematic bicycle: r = v·tan(δ)/L ≈ v·δ_max·s/L for steering s. The model's
-  // steady state is r = (k_str/c_r)·v·s, so k_str/c_r ≙ δ_max/L (small angles; tyre slip makes
-  // the real rover turn a little less, so the identified ratio may sit below, within 15 %).
+  // steady state is r = (k_str/c_r)·v·s / (1 + (c_u/c_r)·v²), whose low-speed limit is the
+  // kinematic one, so k_str/c_r ≙ δ_max/L (small angles; within 15 %). The understeer term must
+  // damp (c_u > 0).
   const rvp::fieldsim::RoverPlantParams p;
   const auto& c = rover().model.rover;
   const double equiv = p.steer_max_deg * 3.14159265358979323846 / 180.0 / (p.lf_m + p.lr_m);
-  const double ratio = static_cast<double>(c.steer_yaw_accel_radpm / c.yaw_damping_per_s);
-  std::printf("k_str/c_r %.4f vs bicycle %.4f; throttle lag %.3f steer lag %.3f\n", ratio, equiv,
+  const double ratio = static_cast<double>(c.steer_yaw_accel_radps2 / c.yaw_damping_mps2);
+  const double understeer = static_cast<double>(c.understeer_damping_per_m / c.yaw_damping_mps2);
+  std::printf("k_str/c_r %.4f vs bicycle %.4f; c_u/c_r %.4f s2/m2; lateral damping %.4f; throttle lag %.3f steer lag %.3f\n",
+              ratio, equiv, understeer, static_cast<double>(c.lateral_damping_per_s),
               static_cast<double>(c.throttle_lag_s), static_cast<double>(c.steer_lag_s));
   EXPECT_NEAR(ratio, equiv, 0.15 * equiv);
+  EXPECT_GT(understeer, 0.0);
+  EXPECT_GE(c.lateral_damping_per_s, 0.0f);
 }
 
 TEST(Sysid, IdentificationIsDeterministic) {
