@@ -1,0 +1,47 @@
+#!/bin/sh
+# End-to-end check of the CLI path of issue 4 on a small rover profile set (rover flights are 50 Hz,
+# so this stays a few seconds): `rvplayer fly --profile-trace` -> `rvplayer sysid` (twice: the
+# model bytes must be identical) -> `rvplayer profile` on the written model (binary and text form)
+# -> a corrupt profile must fail with exit status 1 and name the file.
+# usage: cli_sysid_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
+set -eu
+RVP=$1
+SC=$2/profile
+WORK=$3
+rm -rf "$WORK"
+mkdir -p "$WORK"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$RVP" fly "$SC/profile_rover_steps.txtpb" --seed 1 --profile-trace --quiet --out "$WORK/steps1" >/dev/null
+"$RVP" fly "$SC/profile_rover_turns.txtpb" --seed 2 --profile-trace --quiet --out "$WORK/turns2" >/dev/null
+"$RVP" fly "$SC/profile_rover_turns.txtpb" --seed 101 --profile-trace --quiet --out "$WORK/turns101" >/dev/null
+[ -s "$WORK/steps1/profile.csv" ] || fail "fly --profile-trace wrote no profile.csv"
+
+"$RVP" sysid --vehicle rover "$WORK/steps1" "$WORK/turns2" --held-out "$WORK/turns101" \
+  --out "$WORK/a/rover.model" --quiet >/dev/null || fail "sysid exited $?"
+"$RVP" sysid --vehicle rover "$WORK/steps1" "$WORK/turns2" --held-out "$WORK/turns101" \
+  --out "$WORK/b/rover.model" --quiet >/dev/null || fail "second sysid exited $?"
+for f in rover.model rover.model.txt rover.model.report.txt; do
+  [ -s "$WORK/a/$f" ] || fail "sysid did not write $f"
+done
+ls "$WORK/a/"rover.model.residuals_*.svg >/dev/null 2>&1 || fail "sysid wrote no residual plot"
+cmp -s "$WORK/a/rover.model" "$WORK/b/rover.model" || fail "sysid is not deterministic (binary model differs)"
+cmp -s "$WORK/a/rover.model.txt" "$WORK/b/rover.model.txt" || fail "sysid is not deterministic (text model differs)"
+grep -q "steer_yaw_accel_radps2" "$WORK/a/rover.model.txt" || fail "text model lacks the rover coefficients"
+
+"$RVP" profile --model "$WORK/a/rover.model" "$WORK/turns101" > "$WORK/profile_bin.txt" || fail "profile (binary model) exited $?"
+"$RVP" profile --model "$WORK/a/rover.model.txt" "$WORK/turns101" > "$WORK/profile_txt.txt" || fail "profile (text model) exited $?"
+grep -q "rate_r" "$WORK/profile_bin.txt" || fail "profile report lacks the yaw-rate row"
+cmp -s "$WORK/profile_bin.txt" "$WORK/profile_txt.txt" || fail "binary and text model give different profile reports"
+
+# A corrupt profile: a number replaced by garbage in the middle of the file.
+mkdir -p "$WORK/corrupt"
+awk 'NR == 400 { sub(/[0-9.-]+,/, "x1y,") } { print }' "$WORK/steps1/profile.csv" > "$WORK/corrupt/profile.csv"
+set +e
+"$RVP" sysid --vehicle rover "$WORK/corrupt" --out "$WORK/c/rover.model" --quiet 2> "$WORK/corrupt.err" >/dev/null
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "corrupt profile: exit status $rc, expected 1"
+grep -q "corrupt/profile.csv" "$WORK/corrupt.err" || fail "corrupt profile: error does not name the file: $(cat "$WORK/corrupt.err")"
+[ ! -e "$WORK/c/rover.model" ] || fail "corrupt profile: a model was written"
+echo "cli_sysid_test: ok"
