@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <string>
@@ -31,6 +32,7 @@ struct BenchArgs {
   std::vector<double> winds = {4.0, 9.0, 20.0};
   unsigned threads = 0;
   int runs = 5;
+  int sync_every = 1;  // 0 = no state synchronisation
 };
 
 BenchArgs parse_bench_args(const std::vector<std::string>& args) {
@@ -46,6 +48,7 @@ BenchArgs parse_bench_args(const std::vector<std::string>& args) {
     else if (a == "--scenarios") b.scenario_dir = value();
     else if (a == "--threads") b.threads = static_cast<unsigned>(parse_int(a, value()));
     else if (a == "--runs") b.runs = std::max(1, parse_int(a, value()));
+    else if (a == "--sync-every") b.sync_every = parse_int(a, value());
     else if (a == "--winds") {
       b.winds.clear();
       std::string s = value();
@@ -83,13 +86,13 @@ int replay_accuracy(const BenchArgs& b) {
   struct Row {
     std::string vehicle, mission;
     double wind;
-    TraceError vanilla, baseline;
+    TraceError vanilla, baseline, floor;
     bool ok = false;
   };
   std::vector<Row> rows;
   for (const char* v : {"quad", "rover"}) {
     for (const char* m : {"square", "star", "straight", "zigzag"}) {
-      for (double w : b.winds) rows.push_back(Row{v, m, w, {}, {}});
+      for (double w : b.winds) rows.push_back(Row{v, m, w, {}, {}, {}, false});
     }
   }
   std::atomic<size_t> next{0};
@@ -99,12 +102,19 @@ int replay_accuracy(const BenchArgs& b) {
       rvp::proto::Scenario sc =
           rvp::fieldsim::load_scenario_file(b.scenario_dir + "/" + r.vehicle + "_" + r.mission + ".txtpb");
       sc.mutable_environment()->set_wind_speed_mps(r.wind);  // SIM_WIND_SPD
-      if (sc.environment().wind_dir_deg() == 0.0) sc.mutable_environment()->set_wind_dir_deg(45.0);
+      if (!(std::fabs(sc.environment().wind_dir_deg()) > 0.0)) sc.mutable_environment()->set_wind_dir_deg(45.0);
       const RecordedFlight f = rvp::replay::record_flight(sc, r.vehicle == "quad" ? qm : rm);
-      ReplayPolicy baseline;
+      ReplayPolicy vanilla;
+      vanilla.state_sync = b.sync_every > 0;
+      vanilla.sync_every = std::max(1, b.sync_every);
+      ReplayPolicy baseline = vanilla;
       baseline.disturbances = false;
-      r.vanilla = error_vs_truth(rvp::replay::replay(f.input, ReplayPolicy{}), f);
+      const rvp::replay::ReplayOutcome o = rvp::replay::replay(f.input, vanilla);
+      r.vanilla = error_vs_truth(o, f);
       r.baseline = error_vs_truth(rvp::replay::replay(f.input, baseline), f);
+      // The log's own error: its state records (the vehicle's estimate) against the truth.
+      r.floor = rvp::replay::trace_error(f.truth, f.input.states, o.trace.empty() ? 0 : 1000000,
+                                         o.trace.empty() ? 0 : o.trace.back().t_us);
       r.ok = true;
     }
   };
@@ -113,15 +123,18 @@ int replay_accuracy(const BenchArgs& b) {
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  std::printf("replay accuracy vs field-simulator ground truth (from arming to the end; pos m, att deg)\n");
-  std::printf("vehicle mission  wind |  vanilla: mean_pos max_pos mean_att max_att |  no-disturbance baseline: same | pos x\n");
+  std::printf("replay accuracy vs field-simulator ground truth (from arming to the end; pos m, att deg; %s)\n",
+              b.sync_every > 0 ? ("state sync every " + std::to_string(b.sync_every) + " state record(s)").c_str()
+                               : "no state sync");
+  std::printf("vehicle mission  wind |  vanilla: mean_pos max_pos mean_att max_att |  no-disturbance baseline: same |"
+              " pos x | log floor (state records vs truth): mean_pos mean_att\n");
   bool goal = true;
   for (const Row& r : rows) {
     std::printf("%-7s %-8s %4.0f |", r.vehicle.c_str(), r.mission.c_str(), r.wind);
     print_error("", r.vanilla);
     print_error("", r.baseline);
     const double ratio = r.vanilla.mean_pos_m > 0 ? r.baseline.mean_pos_m / r.vanilla.mean_pos_m : 0.0;
-    std::printf(" %5.1f\n", ratio);
+    std::printf(" %5.1f | %6.3f %6.2f\n", ratio, r.floor.mean_pos_m, r.floor.mean_att_deg);
     goal = goal && r.vanilla.mean_pos_m <= 0.5 && r.vanilla.mean_att_deg <= 4.0;
   }
   std::printf("goal (every row mean pos <= 0.5 m, mean att <= 4 deg): %s\n", goal ? "MET" : "NOT MET");
@@ -256,7 +269,7 @@ bool is_replay_benchmark(const std::string& name) {
 }
 
 void replay_benchmark_help(std::ostream& out) {
-  out << "  replay-accuracy --quad-model F --rover-model F [--winds 4,9,20] [--threads N]\n"
+  out << "  replay-accuracy --quad-model F --rover-model F [--winds 4,9,20] [--threads N] [--sync-every K|0]\n"
          "              quad and rover x square/star/straight/zigzag x wind: mean/max position and attitude\n"
          "              error of the vanilla replay vs the ground truth, and of the no-disturbance baseline\n"
          "  replay-fidelity --quad-model F   square mission with three parameter updates: every subset\n"

@@ -82,7 +82,7 @@ std::string outcome_line(const ReplayOutcome& o) {
   } else {
     os << "no accident in " << num(o.replayed_s, 1) << " s";
   }
-  if (o.reproduced.has_value()) os << "; recorded accident " << (*o.reproduced ? "REPRODUCED" : "not reproduced");
+  if (o.reproduced.has_value()) os << "; outcome " << (*o.reproduced ? "MATCHES" : "DIFFERS FROM") << " the recording";
   os << "; before the accident vs recorded states: mean pos " << num(o.pre_accident.mean_pos_m, 2) << " m, att "
      << num(o.pre_accident.mean_att_deg, 2) << " deg (" << (o.normal_matched ? "matches" : "DIFFERS") << ")";
   return os.str();

@@ -21,10 +21,15 @@ struct Scheduled {
   int index;  // into input.events, -1 injected
 };
 
-uint64_t fnv(uint64_t h, const void* p, size_t n) {
-  const auto* b = static_cast<const uint8_t*>(p);
-  for (size_t i = 0; i < n; ++i) {
-    h ^= b[i];
+// FNV-1a over 32-bit words (the trace is floats): a bit-exact fingerprint at a quarter of the
+// byte-wise cost, which matters at 400 Hz x thousands of replays.
+template <typename T>
+uint64_t fnv_words(uint64_t h, const T& v) {
+  static_assert(sizeof(T) % 4 == 0, "word-sized payload");
+  uint32_t w[sizeof(T) / 4];
+  std::memcpy(w, &v, sizeof(T));
+  for (const uint32_t x : w) {
+    h ^= x;
     h *= 0x100000001b3ULL;
   }
   return h;
@@ -225,6 +230,12 @@ rvp::core::SensorFrame ReplayRun::sensors(uint64_t tick, uint64_t t_us) {
 }
 
 bool ReplayRun::check_accident(double t_s) {
+  // Only a crash can happen under a crash-only definition: skip building the truth view (trig
+  // per tick) until there is one.
+  const rvp::proto::AccidentDefinition& def = in_.accident.definition;
+  const bool state_criteria = def.max_deviation_m() > 0.0 || def.oscillation_deg() > 0.0 ||
+                              (def.collision_contact_s() > 0.0 && vehicle_.contact_obstacle() >= 0);
+  if (!state_criteria && !vehicle_.crash().crashed()) return false;
   const rvp::fieldsim::TruthState truth = as_truth(vehicle_.state(), vehicle_.ground_d_m());
   rvp::fieldsim::AccidentInputs a;
   a.t_s = t_s;
@@ -253,8 +264,8 @@ ReplayOutcome ReplayRun::run() {
     const rvp::core::ActuatorCommand cmd = ap_->update(frame);
     if (variant_ != nullptr) variant_->after_tick(*ap_, dt_s_, t_us);
     ReplaySample s{t_us, vehicle_.state(), cmd, ap_->armed(), synced_now_};
-    digest = fnv(digest, &s.state, sizeof s.state);
-    digest = fnv(digest, &s.cmd, sizeof s.cmd);
+    digest = fnv_words(digest, s.state);
+    digest = fnv_words(digest, s.cmd);
     if (tick % std::max<uint32_t>(1, o_.trace_every) == 0) out_.trace.push_back(s);
     const double t_next_s = static_cast<double>(tick + 1) / static_cast<double>(rate_hz_);
     // A disturbance record at t_d is the d^ of the step ending at t_d (core/logger
