@@ -5,6 +5,7 @@
 #include <string>
 
 #include "host_tools/cli/command.hpp"
+#include "host_tools/report/svg_plot.hpp"
 #include "host_tools/sysid/model_file.hpp"
 #include "host_tools/sysid/sysid_run.hpp"
 
