@@ -7,7 +7,15 @@
 namespace rvp::core::hil {
 namespace {
 
-constexpr uint32_t kModelEntryBytes = 144;
+// Logger model entry layout, derived from the coefficient counts so a model that gains a
+// coefficient can never make two fields overlap (it did once: quad 8 -> 10 ran into the rover's).
+constexpr uint32_t kModelQuadOffset = 4;
+constexpr uint32_t kModelRoverOffset = kModelQuadOffset + 4u * model::QuadCoefficients::kCount;
+constexpr uint32_t kModelEmaxOffset = kModelRoverOffset + 4u * model::RoverCoefficients::kCount;
+constexpr uint32_t kModelDigestOffset = kModelEmaxOffset + 4u * kLoggedStateCount;
+constexpr uint32_t kModelIdOffset = kModelDigestOffset + 8u;
+constexpr uint32_t kModelEntryBytes = kModelIdOffset + pb::kModelIdChars;
+static_assert(kModelEntryBytes == 164, "hil_inputs.bin v1 model entry (host_tools/fieldsim/SPEC.md)");
 constexpr uint32_t kLoggerEntryBytes = 16;
 constexpr uint32_t kMediumEntryBytes = 36;
 constexpr uint32_t kEntryHeadBytes = 4;
@@ -49,12 +57,12 @@ void encode_model(const LoggerModel& m, uint8_t* p) noexcept {
   p[0] = static_cast<uint8_t>(m.vehicle);
   p[1] = static_cast<uint8_t>(m.model_id.size());
   const auto q = m.quad.to_array();
-  for (uint32_t i = 0; i < q.size(); ++i) put_f32(p + 4 + 4 * i, q[i]);
+  for (uint32_t i = 0; i < q.size(); ++i) put_f32(p + kModelQuadOffset + 4 * i, q[i]);
   const auto r = m.rover.to_array();
-  for (uint32_t i = 0; i < r.size(); ++i) put_f32(p + 36 + 4 * i, r[i]);
-  for (uint32_t i = 0; i < kLoggedStateCount; ++i) put_f32(p + 56 + 4 * i, m.e_max[i]);
-  put_u64(p + 104, m.coeff_digest);
-  if (m.model_id.size() != 0u) std::memcpy(p + 112, m.model_id.data(), m.model_id.size());
+  for (uint32_t i = 0; i < r.size(); ++i) put_f32(p + kModelRoverOffset + 4 * i, r[i]);
+  for (uint32_t i = 0; i < kLoggedStateCount; ++i) put_f32(p + kModelEmaxOffset + 4 * i, m.e_max[i]);
+  put_u64(p + kModelDigestOffset, m.coeff_digest);
+  if (m.model_id.size() != 0u) std::memcpy(p + kModelIdOffset, m.model_id.data(), m.model_id.size());
 }
 
 Status decode_model(const uint8_t* p, LoggerModel* m) noexcept {
@@ -63,18 +71,18 @@ Status decode_model(const uint8_t* p, LoggerModel* m) noexcept {
   if ((vehicle != 1u && vehicle != 2u) || id_len > pb::kModelIdChars) return Status::kCorrupt;
   m->vehicle = static_cast<pb::VehicleType>(vehicle);
   std::array<float, model::QuadCoefficients::kCount> q{};
-  for (uint32_t i = 0; i < q.size(); ++i) q[i] = get_f32(p + 4 + 4 * i);
+  for (uint32_t i = 0; i < q.size(); ++i) q[i] = get_f32(p + kModelQuadOffset + 4 * i);
   m->quad = model::QuadCoefficients::from_array(q);
   std::array<float, model::RoverCoefficients::kCount> r{};
-  for (uint32_t i = 0; i < r.size(); ++i) r[i] = get_f32(p + 36 + 4 * i);
+  for (uint32_t i = 0; i < r.size(); ++i) r[i] = get_f32(p + kModelRoverOffset + 4 * i);
   m->rover = model::RoverCoefficients::from_array(r);
   for (uint32_t i = 0; i < kLoggedStateCount; ++i) {
-    m->e_max[i] = get_f32(p + 56 + 4 * i);
+    m->e_max[i] = get_f32(p + kModelEmaxOffset + 4 * i);
     if (!(m->e_max[i] > -3.4e38f && m->e_max[i] < 3.4e38f)) return Status::kCorrupt;  // NaN / inf
   }
-  m->coeff_digest = get_u64(p + 104);
+  m->coeff_digest = get_u64(p + kModelDigestOffset);
   // assign() checks the alphabet (printable ASCII), as the Boot record needs it.
-  if (!ok(m->model_id.assign(reinterpret_cast<const char*>(p + 112), id_len))) return Status::kCorrupt;
+  if (!ok(m->model_id.assign(reinterpret_cast<const char*>(p + kModelIdOffset), id_len))) return Status::kCorrupt;
   return Status::kOk;
 }
 

@@ -71,4 +71,16 @@ bool hil_writer_poll(HilLockstep& lock, HilWriterClock& clock, Writer& writer) n
   return true;
 }
 
+// The end of a HIL run (and of `rvplayer fly`'s on-board log): drain what the ring still holds
+// in ordinary steps (a tick can push more than one step takes), then commit the rest. The clock
+// stays at the last tick's t_us. Callable from: the writer only. Blocks: in I/O.
+template <class Writer>
+Status hil_writer_finish(Writer& writer) noexcept {
+  uint32_t drained = 0;
+  do {
+    (void)writer.step(&drained);
+  } while (drained != 0u);
+  return writer.flush();
+}
+
 }  // namespace rvp::core::hil

@@ -5,6 +5,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "core/build_info.hpp"
+#include "core/hil/hil_config.hpp"
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/flight_recorder.hpp"
 #include "host_tools/fieldsim/flight_report.hpp"
@@ -27,6 +29,8 @@ void fly_help(std::ostream& out) {
          "  sensors.bin    the sensor frames the autopilot read, for hardware-in-the-loop playback\n"
          "  onboard.rvlog  with --model: the on-board log, written by the vehicle's own logger\n"
          "                 (core/logger AdaptiveLogger -> LogWriter -> LogStore; `rvplayer log dump`)\n"
+         "  hil_inputs.bin with --model: commands + log configuration for hardware-in-the-loop playback\n"
+         "                 (hil_firmware_m4 / hil_firmware_linux rewrite onboard.rvlog from it)\n"
          "and prints a one-line outcome. The same scenario and seed give byte-identical files.\n\n"
          "options:\n"
          "  --out DIR            output directory (required)\n"
@@ -105,6 +109,7 @@ int fly_run(const std::vector<std::string>& args) {
     };
   }
   std::unique_ptr<rvp::logfile::OnboardLogSink> onboard;
+  rvp::core::hil::HilConfig hil_cfg;
   if (!model_path.empty()) {
     rvp::core::LoggerModel model;
     try {
@@ -117,11 +122,15 @@ int fly_run(const std::vector<std::string>& args) {
       std::cerr << "rvplayer fly: " << model_path << " is a model for another vehicle type\nnothing written\n";
       return kExitFailure;
     }
-    rvp::core::AdaptiveLoggerConfig cfg;
-    cfg.loop_rate_hz = sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400u : 50u;
-    onboard = std::make_unique<rvp::logfile::OnboardLogSink>(
-        model, cfg, rvp::logfile::OnboardLogSink::sectors_for_flight(sc.duration_s(), cfg.loop_rate_hz));
+    // One configuration for the on-board log here and for its HIL playback on the firmware
+    // images (hil_inputs.bin), Boot firmware_build included, so all of them write the same bytes.
+    hil_cfg.model = model;
+    hil_cfg.logger.loop_rate_hz = sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400u : 50u;
+    hil_cfg.medium.sectors = rvp::logfile::OnboardLogSink::sectors_for_flight(sc.duration_s(), hil_cfg.logger.loop_rate_hz);
+    std::snprintf(hil_cfg.firmware_build, sizeof hil_cfg.firmware_build, "%s", rvp::core::firmware_build());
+    onboard = std::make_unique<rvp::logfile::OnboardLogSink>(hil_cfg);
     opt.tap = onboard.get();
+    opt.hil_config = &hil_cfg;
   }
   const rvp::fieldsim::FlightResult r = rvp::fieldsim::fly_to_directory(sc, opt, out_dir);
   if (onboard) {

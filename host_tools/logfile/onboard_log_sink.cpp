@@ -2,11 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "core/hil/hil_lockstep.hpp"
 #include "core/logger/gap_record_encoder.hpp"
+#include "platform/hil/hil_log_setup.hpp"
 
 namespace rvp::logfile {
 namespace {
@@ -21,17 +24,35 @@ uint32_t OnboardLogSink::sectors_for_flight(double duration_s, double loop_rate_
   return sectors > 4.0e9 ? 4000000000u : static_cast<uint32_t>(sectors);
 }
 
+namespace {
+core::hil::HilConfig hil_config_for(const core::LoggerModel& model, const core::AdaptiveLoggerConfig& cfg,
+                                    uint32_t card_sectors) {
+  core::hil::HilConfig h;
+  h.model = model;
+  h.logger = cfg;
+  h.medium.sectors = card_sectors;
+  h.medium.store_buffer_sectors = kStoreBufferSectors;
+  if (cfg.firmware_build != nullptr) std::snprintf(h.firmware_build, sizeof h.firmware_build, "%s", cfg.firmware_build);
+  return h;
+}
+}  // namespace
+
 OnboardLogSink::OnboardLogSink(const core::LoggerModel& model, const core::AdaptiveLoggerConfig& cfg,
                                uint32_t card_sectors)
-    : dev_(card_sectors), store_buf_(kStoreBufferSectors * rvp::hal::BlockDevice::kSectorBytes), model_(model) {
-  store_ = std::make_unique<storage::LogStore>(dev_, store_buf_.data(), kStoreBufferSectors, storage::LogStoreConfig{});
+    : OnboardLogSink(hil_config_for(model, cfg, card_sectors)) {}
+
+OnboardLogSink::OnboardLogSink(const core::hil::HilConfig& hil)
+    : hil_(hil),
+      dev_(hil_.medium.sectors, hil_.medium.preferred_write_sectors),
+      store_buf_(size_t{hil_.medium.store_buffer_sectors} * rvp::hal::BlockDevice::kSectorBytes) {
+  store_ = std::make_unique<storage::LogStore>(dev_, store_buf_.data(), hil_.medium.store_buffer_sectors,
+                                               rvp::platform::hil::store_config(hil_.medium));
   if (store_->mount() != rvp::Status::kOk) throw std::runtime_error("on-board log: cannot mount the card");
-  core::AdaptiveLoggerConfig c = cfg;
-  c.boot_id = store_->diagnostics().boot_id;
   ring_ = std::make_unique<core::LoggerRing>();
-  logger_ = std::make_unique<core::AdaptiveLogger>(*ring_, model_, c);
+  logger_ = std::make_unique<core::AdaptiveLogger>(
+      *ring_, hil_.model, rvp::platform::hil::logger_config(hil_, store_->diagnostics().boot_id));
   writer_ = std::make_unique<storage::LogWriter<core::LoggerRing>>(*ring_, *store_, clock_, &core::encode_gap_record,
-                                                                   nullptr);
+                                                                   nullptr, rvp::platform::hil::writer_config(hil_.medium));
 }
 
 void OnboardLogSink::on_tick(const rvp::fieldsim::TickRecord& r) {
@@ -51,11 +72,7 @@ void OnboardLogSink::on_tick(const rvp::fieldsim::TickRecord& r) {
 void OnboardLogSink::finish() {
   if (finished_) return;
   finished_ = true;
-  uint32_t drained = 0;
-  do {
-    (void)writer_->step(&drained);
-  } while (drained != 0);
-  (void)writer_->flush();
+  (void)core::hil::hil_writer_finish(*writer_);  // the firmware images end the same way
 }
 
 void OnboardLogSink::write_file(const std::string& path) const {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/hil/hil_config.hpp"
 #include "core/logger/adaptive_logger.hpp"
 #include "core/logger/priority_ring.hpp"
 #include "hal/clock.hpp"
@@ -38,6 +39,10 @@ class OnboardLogSink final : public rvp::fieldsim::FlightTap {
   // cfg.boot_id is replaced by the store's boot id. card_sectors: size of the simulated card
   // (sectors_for_flight() gives one that a flight of that length cannot fill).
   OnboardLogSink(const core::LoggerModel& model, const core::AdaptiveLoggerConfig& cfg, uint32_t card_sectors);
+  // Everything from a HIL configuration (the one `rvplayer fly` records in hil_inputs.bin): card
+  // size and write geometry, store buffer, store / writer settings and the Boot firmware_build,
+  // converted exactly as the firmware images do (platform/hil/hil_log_setup.hpp).
+  explicit OnboardLogSink(const core::hil::HilConfig& hil);
   ~OnboardLogSink() override = default;
 
   void on_event(const rvp::core::Event& e) noexcept override { logger_->on_event(e); }
@@ -61,10 +66,10 @@ class OnboardLogSink final : public rvp::fieldsim::FlightTap {
   static uint32_t sectors_for_flight(double duration_s, double loop_rate_hz);
 
  private:
+  core::hil::HilConfig hil_;  // the logger keeps references into it (model, firmware_build)
   MemoryBlockDevice dev_;
   std::vector<uint8_t> store_buf_;
   std::unique_ptr<storage::LogStore> store_;
-  core::LoggerModel model_;
   std::unique_ptr<core::LoggerRing> ring_;
   std::unique_ptr<core::AdaptiveLogger> logger_;
   SimClock clock_;

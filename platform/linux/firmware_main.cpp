@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   ctx.stop.store(true, std::memory_order_release);
   control.join();
   if (s == hil::HilThreadState::kInputError) return fail("HIL input", feed_st, 1);
-  const Status flush_st = writer.flush();
+  const Status flush_st = hil::hil_writer_finish(writer);
   dev.close();
   if (!ok(flush_st)) return fail("flush", flush_st, 2);
   const off_t image_bytes = static_cast<off_t>(card.written_sectors()) * static_cast<off_t>(rvp::hal::BlockDevice::kSectorBytes);

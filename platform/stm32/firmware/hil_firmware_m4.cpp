@@ -154,7 +154,7 @@ int main() {
   SysTick::stop();
   g_ctx.store(nullptr, std::memory_order_release);
   if (feed_st != Status::kOk && feed_st != Status::kNotFound) return fail("HIL input", feed_st, 1);
-  const Status flush_st = writer.flush();
+  const Status flush_st = hil::hil_writer_finish(writer);
   dev.close();
   if (!ok(ctx.command_status)) return fail("HIL commands", ctx.command_status, 3);
   if (!ok(flush_st)) return fail("flush", flush_st, 2);

@@ -7,10 +7,13 @@
 #          RVP_M4_MACHINE (default mps2-an386; netduinoplus2 = an STM32F405 with the STM32F4
 #          memory map, which runs images linked for boards/stm32f427 as long as they fit 1 MiB
 #          flash / 192 KiB SRAM)
+#          RVP_M4_QEMU_ARGS (extra qemu-system-arm options, word-split; e.g. "-icount shift=0,sleep=off"
+#          makes the virtual clock count instructions — one per ns at shift 0 — and run as fast
+#          as the host can, which the HIL benchmarks and tests use)
 set -eu
 elf=$1; shift
 args="arg=$(basename "$elf")"
 for a in "$@"; do args="$args,arg=$a"; done
 exec timeout "${RVP_M4_TIMEOUT:-300}" qemu-system-arm -M "${RVP_M4_MACHINE:-mps2-an386}" -nographic \
   -monitor none -serial none -chardev stdio,id=shc -semihosting-config enable=on,target=native,chardev=shc,$args \
-  -kernel "$elf" < /dev/null
+  ${RVP_M4_QEMU_ARGS:-} -kernel "$elf" < /dev/null
