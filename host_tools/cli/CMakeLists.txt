@@ -11,5 +11,7 @@ add_executable(rvplayer
   profile_command.cpp
   replay_command.cpp
   replay_bench.cpp
+  diagnose_command.cpp
+  log_input_loading.cpp
 )
-target_link_libraries(rvplayer PRIVATE rvp_replay_eval rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)
+target_link_libraries(rvplayer PRIVATE rvp_diagnosis_report rvp_replay_eval rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)

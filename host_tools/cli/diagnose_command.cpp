@@ -1,16 +1,12 @@
 // rvplayer diagnose: root-cause analysis of an accident from the on-board log (paper §IV).
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <unistd.h>
 
 #include "host_tools/cli/command.hpp"
-#include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/cli/log_input_loading.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
-#include "host_tools/logfile/log_file.hpp"
-#include "host_tools/logfile/model_file.hpp"
-#include "host_tools/replay/log_replay_input.hpp"
 #include "host_tools/report/diagnosis_report.hpp"
 
 namespace rvp::cli {
@@ -60,19 +56,9 @@ int diagnose_run(const std::vector<std::string>& args) {
   if (log_path.empty()) throw UsageError{"missing LOG (an onboard.rvlog)"};
   if (model_path.empty()) throw UsageError{"missing --model FILE"};
   if (out_dir.empty()) throw UsageError{"missing --out DIR"};
-  if (accident_path.empty()) {
-    const auto guess = std::filesystem::path(log_path).parent_path() / "accident.json";
-    if (std::filesystem::exists(guess)) accident_path = guess.string();
-  }
-
   rvp::replay::ReplayInput in;
   try {
-    const rvp::logfile::LogFile log = rvp::logfile::load_log(log_path);
-    in = rvp::replay::replay_input_from_log(log, rvp::logfile::load_model_file(model_path));
-    if (!scenario_path.empty()) {
-      in.accident = rvp::replay::accident_spec_from(rvp::fieldsim::load_scenario_file(scenario_path));
-    }
-    if (!accident_path.empty()) rvp::replay::read_accident_json(accident_path, &in.accident);
+    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path});
   } catch (const std::exception& e) {
     std::cerr << "rvplayer diagnose: " << e.what() << "\n";
     return kExitFailure;

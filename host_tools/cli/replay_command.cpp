@@ -1,13 +1,10 @@
 // rvplayer replay: replay a mission from an on-board log under a what-if policy.
-#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 #include <string>
 
 #include "host_tools/cli/command.hpp"
-#include "host_tools/fieldsim/scenario_loader.hpp"
-#include "host_tools/logfile/log_file.hpp"
-#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/cli/log_input_loading.hpp"
 #include "host_tools/replay/log_replay_input.hpp"
 #include "host_tools/replay/replay_output.hpp"
 #include "host_tools/replay/replayer.hpp"
@@ -98,16 +95,7 @@ int replay_run(const std::vector<std::string>& args) {
 
   rvp::replay::ReplayInput in;
   try {
-    const rvp::logfile::LogFile log = rvp::logfile::load_log(log_path);
-    in = rvp::replay::replay_input_from_log(log, rvp::logfile::load_model_file(model_path));
-    if (!scenario_path.empty()) {
-      in.accident = rvp::replay::accident_spec_from(rvp::fieldsim::load_scenario_file(scenario_path));
-    }
-    if (accident_path.empty()) {
-      const std::string guess = (std::filesystem::path(log_path).parent_path() / "accident.json").string();
-      if (std::filesystem::exists(guess)) accident_path = guess;
-    }
-    if (!accident_path.empty()) rvp::replay::read_accident_json(accident_path, &in.accident);
+    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path});
   } catch (const std::exception& e) {
     std::cerr << "rvplayer replay: " << e.what() << "\nnothing written\n";
     return kExitFailure;
