@@ -93,3 +93,17 @@ rvp_add_cross_compare(NAME determinism_negative_contract PROGRAM golden_vectors_
 # (tests/core/proto/record_stream.hpp), digests compared; proto_record_stream_test decodes it.
 rvp_add_cross_program(encoder_stream SOURCES encoder_stream.cpp)
 rvp_add_cross_compare(NAME encoder_stream_cross PROGRAM encoder_stream)
+
+# HIL bit-identity (issue 5): the on-board log of one recorded flight written by rvplayer fly
+# (x86-64), by the M4 image under qemu-system-arm, by the A7 firmware build under qemu-arm and by
+# the same Linux firmware natively must be byte-identical (hil/hil_identity.sh).
+if(RVP_IS_HOST AND RVP_CROSS_TARGETS)
+  add_test(NAME hil_log_identity_cross
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil/hil_identity.sh
+      $<TARGET_FILE:rvplayer> $<TARGET_FILE:hil_firmware_linux>
+      ${RVP_A7_BINARY_DIR}/platform/linux/hil_firmware_linux
+      ${RVP_M4_BINARY_DIR}/platform/stm32/firmware/hil_firmware_m4.elf
+      ${CMAKE_CURRENT_SOURCE_DIR}/hil/hil_identity_flight.txtpb
+      ${CMAKE_SOURCE_DIR}/scenarios/profile/profile_quad_steps.txtpb)
+  set_tests_properties(hil_log_identity_cross PROPERTIES LABELS cross TIMEOUT 300)
+endif()
