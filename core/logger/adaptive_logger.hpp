@@ -4,12 +4,17 @@
 //   1. non-finite guard: a tick whose s or u has a NaN/inf logs nothing model-related, is
 //      counted, and resets the shadow model (NaN never reaches the log); raw sensor readings
 //      with a NaN/inf are not logged that tick (counted);
-//   2. DisturbanceObserver: one-step prediction s^(t) from s(t-1), u(t-1), E^i(t), d^ (Eq. 3);
+//   2. DisturbanceObserver: d^ (Eq. 3) and E^i(t) against the prediction the replayer would
+//      make, model + the last LOGGED d^ (zero-order hold; our reading of Eq. 4-5, see
+//      core/logger/step_deviation.hpp — the same function sysid profiles E_max with);
 //   3. alpha(t) by Eq. 5 with the model's E_max; PhaseAccumulator: due when sum(alpha) crosses 1;
-//   4. when due: a Disturbance record (+ a RawSensors record with the IMU and each slow sensor
-//      that has a new reading since the last RawSensors record) into the bulk lane;
+//   4. when due: a Disturbance record into the bulk lane; the observer then holds that d^;
 //   5. a State record at the base rate (default 2 Hz, exact integer schedule, first tick
 //      included) into the state lane;
+//   4/5. a RawSensors record (the IMU and each slow sensor that has a new reading since the last
+//      RawSensors record) into the bulk lane with every Disturbance record, or with every State
+//      record when cfg.raw_sensors_with_state (paper §III-B: sensor measurements at the low
+//      regular rate);
 //   6. ring.flush_gap(), so a congestion episode's gap record is published once lanes drain.
 // on_event(e) (EventSink; wire it as the autopilot's sink, or tee to it) pushes every discrete
 // event into the event lane, unconditionally: events are never rate-limited or filtered; only

@@ -1,0 +1,5 @@
+# tests for host_tools/logfile: the on-board log written along a field-simulator flight and read back.
+rvp_add_gtest(host_tools_logfile_onboard_log_test SOURCES onboard_log_test.cpp
+  LIBS rvp_onboard_log rvp_fieldsim rvp_warnings HOST_ONLY)
+target_compile_definitions(host_tools_logfile_onboard_log_test PRIVATE
+  RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
