@@ -3,7 +3,13 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/hil/sensor_stream_reader.hpp"
+
 namespace rvp::fieldsim {
+static_assert(kSensorStreamVersion == rvp::core::hil::kSensorStreamVersion &&
+                  kSensorStreamHeaderBytes == rvp::core::hil::kSensorStreamHeaderBytes &&
+                  kSensorStreamRecordBytes == rvp::core::hil::kSensorStreamRecordBytes,
+              "writer and the core reader must agree on the sensors.bin layout");
 namespace {
 
 void put_u16(unsigned char* p, uint16_t v) {
@@ -18,19 +24,6 @@ void put_f32(unsigned char* p, float v) {
   std::memcpy(&u, &v, 4);
   for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>((u >> (8 * i)) & 0xFFU);
 }
-uint64_t get_u64(const unsigned char* p) {
-  uint64_t v = 0;
-  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
-  return v;
-}
-float get_f32(const unsigned char* p) {
-  uint32_t u = 0;
-  for (int i = 3; i >= 0; --i) u = (u << 8) | p[i];
-  float v = 0.0f;
-  std::memcpy(&v, &u, 4);
-  return v;
-}
-
 }  // namespace
 
 SensorStreamWriter::SensorStreamWriter(const std::string& path, uint16_t vehicle, uint16_t rate_hz,
@@ -89,30 +82,9 @@ void SensorStreamWriter::close() {
   if (bad) throw std::runtime_error(path_ + ": write failed");
 }
 
+// One decoder of the format on every target: the core HIL reader's (what the firmware images run).
 rvp::core::SensorFrame decode_sensor_record(const unsigned char* b, rvp::core::ActuatorCommand* cmd) {
-  rvp::core::SensorFrame s{};
-  s.t_us = get_u64(b);
-  for (int i = 0; i < 3; ++i) {
-    s.imu.gyro_body_radps[i] = get_f32(b + 8 + 4 * i);
-    s.imu.accel_body_mps2[i] = get_f32(b + 20 + 4 * i);
-    s.gps.pos_ned_m[i] = get_f32(b + 40 + 4 * i);
-    s.gps.vel_ned_mps[i] = get_f32(b + 52 + 4 * i);
-    s.mag.field_body_ga[i] = get_f32(b + 72 + 4 * i);
-  }
-  s.gps.fresh = (b[32] & 1U) != 0;
-  s.gps.has_fix = (b[32] & 2U) != 0;
-  s.gps.num_sats = b[33];
-  s.baro.fresh = (b[34] & 1U) != 0;
-  s.mag.fresh = (b[35] & 1U) != 0;
-  s.range.fresh = (b[36] & 1U) != 0;
-  s.range.healthy = (b[36] & 2U) != 0;
-  s.gps.hacc_m = get_f32(b + 64);
-  s.baro.alt_m = get_f32(b + 68);
-  s.range.dist_m = get_f32(b + 84);
-  if (cmd != nullptr) {
-    for (int i = 0; i < 4; ++i) cmd->motor[i] = get_f32(b + 88 + 4 * i);
-  }
-  return s;
+  return rvp::core::hil::decode_sensor_record(b, cmd);
 }
 
 }  // namespace rvp::fieldsim

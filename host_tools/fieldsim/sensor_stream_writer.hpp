@@ -32,7 +32,8 @@ class SensorStreamWriter final : public FlightObserver {
   uint64_t count_ = 0;
 };
 
-// Reads one record back (tests, HIL playback). `rec` points at kSensorStreamRecordBytes bytes.
+// Reads one record back (tests, HIL playback): core::hil::decode_sensor_record, the decoder the
+// firmware images use. `rec` points at kSensorStreamRecordBytes bytes.
 rvp::core::SensorFrame decode_sensor_record(const unsigned char* rec, rvp::core::ActuatorCommand* cmd);
 
 }  // namespace rvp::fieldsim

@@ -2,6 +2,7 @@
 // streams rejected (never trusted).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <vector>
 
@@ -153,6 +154,32 @@ TEST(HilInputsReader, RoundTripsConfigAndCommands) {
   EXPECT_EQ(c.value, 0.2f);
   EXPECT_EQ(c.tick, 400u);
   EXPECT_EQ(r.next(&c), Status::kNotFound);
+}
+
+// Every coefficient of both vehicles and every E_max must survive the config entry, each with a
+// distinct value: fields that overlap in the layout (quad's once ran into the rover's) fail here.
+TEST(HilConfigFormat, RoundTripsEveryModelField) {
+  HilConfig cfg;
+  cfg.model.vehicle = pb::VehicleType::kQuad;
+  std::array<float, model::QuadCoefficients::kCount> q{};
+  for (size_t i = 0; i < q.size(); ++i) q[i] = 1.0f + static_cast<float>(i);
+  std::array<float, model::RoverCoefficients::kCount> r{};
+  for (size_t i = 0; i < r.size(); ++i) r[i] = 100.0f + static_cast<float>(i);
+  cfg.model.quad = model::QuadCoefficients::from_array(q);
+  cfg.model.rover = model::RoverCoefficients::from_array(r);
+  for (uint32_t i = 0; i < kLoggedStateCount; ++i) cfg.model.e_max[i] = 200.0f + static_cast<float>(i);
+  cfg.model.coeff_digest = 0x0123456789ABCDEFull;
+  ASSERT_EQ(cfg.model.model_id.assign("quad-test", 9), Status::kOk);
+  uint8_t c[kHilConfigMaxBytes];
+  const uint32_t clen = encode_hil_config(cfg, c, sizeof c);
+  ASSERT_GT(clen, 0u);
+  HilConfig back;
+  ASSERT_EQ(decode_hil_config(c, clen, &back), Status::kOk);
+  EXPECT_EQ(back.model.quad.to_array(), q);
+  EXPECT_EQ(back.model.rover.to_array(), r);
+  for (uint32_t i = 0; i < kLoggedStateCount; ++i) EXPECT_EQ(back.model.e_max[i], cfg.model.e_max[i]) << i;
+  EXPECT_EQ(back.model.coeff_digest, cfg.model.coeff_digest);
+  EXPECT_EQ(back.model.model_id.size(), 9u);
 }
 
 TEST(HilInputsReader, TruncatedAndCorruptStreamsRejected) {
