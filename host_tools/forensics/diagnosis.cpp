@@ -30,10 +30,22 @@ std::string number(double v) {
   return s;
 }
 
-std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in) {
+// The what-if search's events: the recorded parameter updates and the commands issued after the
+// mission started (arming). The mission upload, the first AUTO and the arming are the flight plan
+// itself: disabling them "avoids" every accident by not flying, and state synchronisation hides
+// that from the pre-accident match, so they are not candidates. *index maps candidate -> event.
+bool flight_plan_event(const replay::ReplayEvent& e, bool armed_yet) {
+  return e.kind != ReplayEventKind::kParamSet && !armed_yet;
+}
+
+std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std::vector<size_t>* index) {
   ParamTable table(vehicle_of(in));
   std::vector<EventCandidate> out;
-  for (const replay::ReplayEvent& e : in.events) {
+  bool armed_yet = false;
+  for (size_t k = 0; k < in.events.size(); ++k) {
+    const replay::ReplayEvent& e = in.events[k];
+    const bool plan = flight_plan_event(e, armed_yet);
+    if (e.kind == ReplayEventKind::kArm) armed_yet = true;
     EventCandidate c;
     c.t_s = static_cast<double>(e.t_us) * 1e-6;
     if (e.kind == ReplayEventKind::kParamSet) {
@@ -45,15 +57,18 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in) {
     } else {
       c.label = replay::describe(e);
     }
+    if (plan) continue;
     out.push_back(c);
+    index->push_back(k);
   }
   return out;
 }
 
-ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th) {
+ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
+                       const std::vector<size_t>& event_index) {
   ReplayPolicy p;
   for (size_t i = 0; i < c.disabled.size(); ++i) {
-    if (c.disabled[i] != 0) p.disabled_events.insert(static_cast<int>(i));
+    if (c.disabled[i] != 0) p.disabled_events.insert(static_cast<int>(event_index[i]));
   }
   for (size_t i = 0; i < th.size(); ++i) {
     if (c.thresholds[i] > th[i].value || c.thresholds[i] < th[i].value) {
@@ -159,7 +174,7 @@ std::vector<ThresholdCandidate> safety_thresholds(const replay::ReplayInput& inp
 Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Diagnosis d;
-  d.events = event_candidates(input);
+  d.events = event_candidates(input, &d.event_index);
   d.thresholds = safety_thresholds(input);
   auto report = [&](size_t n, int best, const std::string& phase) {
     if (o.progress) o.progress(n, best, phase);
@@ -175,7 +190,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
     BatchReplayFn batch = [&](const std::vector<WhatIfConfig>& cs) {
       std::vector<ReplayPolicy> ps;
       ps.reserve(cs.size());
-      for (const WhatIfConfig& c : cs) ps.push_back(policy_of(c, d.thresholds));
+      for (const WhatIfConfig& c : cs) ps.push_back(policy_of(c, d.thresholds, d.event_index));
       replay::ReplayOptions ro = o.replay;
       ro.trace_every = 1u << 30;  // verdicts only
       const std::vector<ReplayOutcome> out = replay::replay_all(input, ps, ro, o.threads);
@@ -201,7 +216,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       best.disabled.assign(d.events.size(), 0);
       for (size_t i : d.search.minimal.front().disabled_events) best.disabled[i] = 1;
       best.thresholds = d.search.minimal.front().thresholds;
-      d.best_whatif = replay::replay_all(input, {policy_of(best, d.thresholds)}, o.replay, o.threads).front();
+      d.best_whatif = replay::replay_all(input, {policy_of(best, d.thresholds, d.event_index)}, o.replay, o.threads).front();
       ++d.replays;
     } else if (d.search.verdict == RootCauseVerdict::kExternalDisturbance) {
       d.kind = DiagnosisKind::kExternalDisturbance;

@@ -52,7 +52,8 @@ struct Diagnosis {
   bool vanilla_reproduced = false;
   replay::ReplayOutcome vanilla;    // evidence: the vanilla replay (trace kept)
   std::optional<replay::ReplayOutcome> best_whatif;  // the minimal mutation's replay (trace kept)
-  std::vector<EventCandidate> events;
+  std::vector<EventCandidate> events;    // what-if candidates (flight-plan events excluded)
+  std::vector<size_t> event_index;       // events[k] is input.events[event_index[k]]
   std::vector<ThresholdCandidate> thresholds;
   RootCauseResult search;           // kRootCause / kExternalDisturbance
   ValidationResult validation;      // spoofing analysis

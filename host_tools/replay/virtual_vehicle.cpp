@@ -62,7 +62,9 @@ void VirtualVehicle::step(const rvp::core::ActuatorCommand& u, const Disturbance
   for (int i = 0; i < 3; ++i) accel_ned_mps2_[i] = (n.vel_ned_mps[i] - s_.vel_ned_mps[i]) / dt_s;
   s_ = n;
   if (quad_) ground_contact(t_s);
-  obstacle_contact(before, dt_s, t_s);
+  // Rover pushing time counts only while the wheels drive (as the field simulator's plant counts
+  // it): a rover that stopped (HOLD, disarmed) against a person touches, it does not push.
+  obstacle_contact(before, dt_s, t_s, !quad_ && std::fabs(z.motor[0]) > kPushThrottle);
 }
 
 void VirtualVehicle::ground_contact(double t_s) {
@@ -90,7 +92,7 @@ void VirtualVehicle::ground_contact(double t_s) {
   s_.euler_rad[1] = 0.0f;
 }
 
-void VirtualVehicle::obstacle_contact(const rvp::core::VehicleState& before, float dt_s, double t_s) {
+void VirtualVehicle::obstacle_contact(const rvp::core::VehicleState& before, float dt_s, double t_s, bool pushing) {
   if (obstacles_.empty()) return;
   const Eigen::Vector3d p(s_.pos_ned_m[0], s_.pos_ned_m[1], quad_ ? static_cast<double>(s_.pos_ned_m[2]) : -radius_m_);
   const rvp::fieldsim::Contact c = obstacles_.query(p, radius_m_);
@@ -106,7 +108,7 @@ void VirtualVehicle::obstacle_contact(const rvp::core::VehicleState& before, flo
   // Rover: a fast hit breaks it; a slow one pushes against the obstacle (held in place).
   const double v_n = Eigen::Vector2d(s_.vel_ned_mps[0], s_.vel_ned_mps[1]).dot(c.normal_ned.head<2>());
   if (contact_obstacle_ < 0 && -v_n > impact_mps_) latch(rvp::fieldsim::CrashKind::kObstacle, c.obstacle, t_s);
-  contact_s_ = contact_obstacle_ == c.obstacle ? contact_s_ + static_cast<double>(dt_s) : 0.0;
+  contact_s_ = contact_obstacle_ == c.obstacle ? contact_s_ + (pushing ? static_cast<double>(dt_s) : 0.0) : 0.0;
   contact_obstacle_ = c.obstacle;
   const float yaw = s_.euler_rad[2], rate = s_.rates_body_radps[2];
   s_ = before;

@@ -43,7 +43,8 @@ class VirtualVehicle {
  private:
   void latch(rvp::fieldsim::CrashKind kind, int obstacle, double t_s);
   void ground_contact(double t_s);
-  void obstacle_contact(const rvp::core::VehicleState& before, float dt_s, double t_s);
+  void obstacle_contact(const rvp::core::VehicleState& before, float dt_s, double t_s, bool pushing);
+  static constexpr float kPushThrottle = 0.05f;  // |throttle| below this: coasting, not pushing
 
   bool quad_;
   rvp::core::model::QuadCoefficients qc_;
