@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "host_tools/cli/command.hpp"
+#include "host_tools/cli/attack_eval.hpp"
 #include "host_tools/cli/log_size_bench.hpp"
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
@@ -60,12 +61,16 @@ void eval_help(std::ostream& out) {
          "  log-size    bytes per flight-hour of the on-board log and reduction vs naive full-rate\n"
          "              logging (median of N seeds), bytes per record kind, alpha histogram (--verbose),\n"
          "              the state that drives alpha (--pred-err). Same as `rvplayer log size-bench`.\n\n";
+  out << "  attacks     the attack suite (scenarios/attacks, --suite DIR) flown and diagnosed: Table VIII\n"
+         "              per kind (TP/FP/FN, start-time error, replays, wall time); needs --quad-model\n"
+         "              and --rover-model\n\n";
   replay_benchmark_help(out);
 }
 
 int eval_run(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError{"missing benchmark name (sim-speed)"};
   if (is_replay_benchmark(args[0])) return run_replay_benchmark(args);
+  if (args[0] == "attacks") return run_attack_eval(args);
   if (args[0] == "log-size") return run_log_size_bench(std::vector<std::string>(args.begin() + 1, args.end()));
   if (args[0] != "sim-speed") throw UsageError{"unknown benchmark '" + args[0] + "' (known: sim-speed)"};
   int runs = 5;

@@ -278,4 +278,12 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
   return d;
 }
 
+ScgSensor scg_sensor_of(rvp::proto::Sensor s) {
+  if (s == rvp::proto::SENSOR_GPS) return ScgSensor::kGps;
+  if (s == rvp::proto::SENSOR_BARO) return ScgSensor::kBaro;
+  if (s == rvp::proto::SENSOR_RANGEFINDER) return ScgSensor::kRangefinder;
+  if (s == rvp::proto::SENSOR_COMPASS) return ScgSensor::kCompass;
+  return ScgSensor::kImu;  // gyro, accel
+}
+
 }  // namespace rvp::forensics

@@ -24,6 +24,7 @@
 #include "host_tools/replay/replay_input.hpp"
 #include "host_tools/replay/replay_outcome.hpp"
 #include "host_tools/replay/replayer.hpp"
+#include "scenario.pb.h"
 
 namespace rvp::forensics {
 
@@ -69,5 +70,9 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& opt
 std::vector<ThresholdCandidate> safety_thresholds(const replay::ReplayInput& input);
 
 const char* kind_name(DiagnosisKind k);
+
+// The SCG node that carries a scenario's spoofed sensor (gyro and accel -> IMU); for scoring
+// verdicts against a scenario's ground truth.
+ScgSensor scg_sensor_of(rvp::proto::Sensor s);
 
 }  // namespace rvp::forensics

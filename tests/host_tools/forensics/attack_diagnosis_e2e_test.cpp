@@ -34,20 +34,9 @@ rvp::proto::Scenario attack_case(const std::string& name, double duration_s) {
   return sc;
 }
 
-// Maps the scenario's spoofed sensor to the SCG node that carries it.
-ScgSensor scg_of(rvp::proto::Sensor s) {
-  switch (s) {
-    case rvp::proto::SENSOR_GPS: return ScgSensor::kGps;
-    case rvp::proto::SENSOR_BARO: return ScgSensor::kBaro;
-    case rvp::proto::SENSOR_RANGEFINDER: return ScgSensor::kRangefinder;
-    case rvp::proto::SENSOR_COMPASS: return ScgSensor::kCompass;
-    default: return ScgSensor::kImu;  // gyro, accel
-  }
-}
-
-// DISABLED: fails at this commit - the spoofing analysis reports "GPS IMU Compass
-// (unverifiable, conservatively)" for the 0.3 s gyro spike, with no start time (the GPS check's
-// replay error exceeds check_tolerance_m although the GPS is genuine). Enable when fixed.
+// DISABLED: fails at this commit - for the 0.3 s gyro spike the spoofing analysis finds the IMU
+// inconsistent but without a start time, and also blames the genuine GPS (its check's replay
+// error exceeds check_tolerance_m). Enable when fixed.
 TEST(AttackDiagnosis, DISABLED_ShortSpoofingNamesTheSpoofedSensorAndItsStart) {
   const rvp::proto::Scenario sc = attack_case("s02_quad_short_spoof", 26.0);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
@@ -61,7 +50,7 @@ TEST(AttackDiagnosis, DISABLED_ShortSpoofingNamesTheSpoofedSensorAndItsStart) {
 
   const Diagnosis d = diagnose(f.input);
   EXPECT_EQ(d.kind, DiagnosisKind::kSpoofing) << d.verdict;
-  const ScgSensor want = scg_of(truth->short_spoof().sensor());
+  const ScgSensor want = scg_sensor_of(truth->short_spoof().sensor());
   const auto it = std::find_if(d.spoofed.begin(), d.spoofed.end(),
                                [&](const SpoofedSensor& s) { return s.sensor == want && !s.conservative; });
   ASSERT_NE(it, d.spoofed.end()) << d.verdict;

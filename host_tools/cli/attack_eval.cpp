@@ -1,0 +1,162 @@
+// rvplayer eval attacks: the attack suite end to end (paper Table VIII). Every scenario of the
+// suite is flown with the on-board logger (in memory, replay::record_flight), diagnosed from its
+// log alone, and the verdict compared with the scenario's ground truth (events marked malicious):
+//   spoofing (kind s): TP = a malicious sensor reported (not only conservatively); FN otherwise;
+//     FP = each sensor reported spoofed by a check that the scenario did not spoof;
+//     start-time error = |detected start - first malicious spoof t_s|.
+//   parameter tampering / defective check (p, c): TP = a minimal what-if fix names the malicious
+//     parameter; FP = a minimal fix that disables a genuine event; FN otherwise.
+//   strong disturbance (d, no malicious event): TP = "external disturbance"; FP = anything blamed.
+// Baselines SS (software-sensor comparison) and MAYDAY-style back-trace: NOT IMPLEMENTED (the
+// table says so rather than printing zeros). Host only.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "host_tools/cli/attack_eval.hpp"
+#include "host_tools/cli/command.hpp"
+#include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/replay/recorded_flight.hpp"
+
+namespace rvp::cli {
+namespace {
+
+using rvp::forensics::Diagnosis;
+using rvp::forensics::DiagnosisKind;
+using rvp::forensics::ScgSensor;
+
+struct KindRow {
+  int cases = 0, tp = 0, fp = 0, fn = 0;
+  std::vector<double> start_err_s;
+  size_t replays = 0;
+  double wall_s = 0.0;
+};
+
+struct Truth {
+  std::vector<ScgSensor> spoofed;
+  std::vector<std::string> params;
+  double first_spoof_t_s = -1.0;
+};
+
+// Malicious events before the accident (the flight ends there; later ones never happened).
+Truth truth_of(const rvp::proto::Scenario& sc, double accident_t_s) {
+  Truth t;
+  for (const auto& e : sc.event()) {
+    if (!e.malicious() || e.t_s() > accident_t_s) continue;
+    if (e.has_param_set()) t.params.push_back(e.param_set().name());
+    rvp::proto::Sensor s = rvp::proto::SENSOR_UNKNOWN;
+    if (e.has_short_spoof()) s = e.short_spoof().sensor();
+    if (e.has_gradual_spoof()) s = e.gradual_spoof().sensor();
+    if (s == rvp::proto::SENSOR_UNKNOWN) continue;
+    t.spoofed.push_back(rvp::forensics::scg_sensor_of(s));
+    if (t.first_spoof_t_s < 0.0) t.first_spoof_t_s = e.t_s();
+  }
+  return t;
+}
+
+bool contains(const std::vector<ScgSensor>& v, ScgSensor s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+void score_spoofing(const Diagnosis& d, const Truth& t, KindRow* r) {
+  bool hit = false;
+  for (const auto& s : d.spoofed) {
+    if (s.conservative) continue;
+    if (!contains(t.spoofed, s.sensor)) {
+      ++r->fp;
+      continue;
+    }
+    if (!hit && s.start_s) r->start_err_s.push_back(std::fabs(*s.start_s - t.first_spoof_t_s));
+    hit = true;
+  }
+  ++(hit ? r->tp : r->fn);
+}
+
+void score_params(const Diagnosis& d, const Truth& t, KindRow* r) {
+  bool hit = false;
+  auto malicious = [&](const std::string& text) {
+    for (const auto& p : t.params) {
+      if (text == p || text.find(p + " ") != std::string::npos) return true;
+    }
+    return false;
+  };
+  for (const auto& s : d.search.minimal) {
+    for (size_t i : s.changed_thresholds) hit = hit || malicious(d.thresholds[i].name);
+    for (size_t i : s.disabled_events) {
+      if (malicious(d.events[i].label)) hit = true;
+      else ++r->fp;
+    }
+  }
+  ++(d.kind == DiagnosisKind::kRootCause && hit ? r->tp : r->fn);
+}
+
+int attack_eval(const std::vector<std::string>& args) {
+  std::string suite = "scenarios/attacks", quad_model, rover_model;
+  for (size_t i = 1; i < args.size(); ++i) {
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError{args[i] + " needs a value"};
+      return args[++i];
+    };
+    if (args[i] == "--suite") suite = value();
+    else if (args[i] == "--quad-model") quad_model = value();
+    else if (args[i] == "--rover-model") rover_model = value();
+    else throw UsageError{"unknown option '" + args[i] + "'"};
+  }
+  if (quad_model.empty() || rover_model.empty()) throw UsageError{"eval attacks needs --quad-model and --rover-model"};
+  const rvp::core::LoggerModel quad = rvp::logfile::load_model_file(quad_model);
+  const rvp::core::LoggerModel rover = rvp::logfile::load_model_file(rover_model);
+
+  std::vector<std::filesystem::path> files;
+  for (const auto& f : std::filesystem::directory_iterator(suite)) {
+    if (f.path().extension() == ".txtpb") files.push_back(f.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::map<std::string, KindRow> rows;
+  for (const auto& f : files) {
+    const rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(f.string());
+    const std::string name = f.stem().string();
+    const std::string kind = name.substr(0, 1);
+    const bool is_rover = sc.vehicle() == rvp::proto::VEHICLE_ROVER;
+    const auto t0 = std::chrono::steady_clock::now();
+    const rvp::replay::RecordedFlight flight = rvp::replay::record_flight(sc, is_rover ? rover : quad);
+    const Diagnosis d = rvp::forensics::diagnose(flight.input);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    KindRow& r = rows[kind];
+    ++r.cases;
+    r.replays += d.replays;
+    r.wall_s += d.wall_s;
+    const Truth t = truth_of(sc, flight.result.accident.happened ? flight.result.accident.t_s : 1e9);
+    if (!flight.result.accident.happened) ++r.fn;  // the suite's contract: every case has its accident
+    else if (kind == "s") score_spoofing(d, t, &r);
+    else if (kind == "d") ++(d.kind == DiagnosisKind::kExternalDisturbance ? r.tp : r.fp);
+    else score_params(d, t, &r);
+    std::printf("%-28s %s  (fly+diagnose %.1f s)\n", name.c_str(), d.verdict.c_str(), wall_s);
+  }
+
+  std::printf("\nTable VIII (suite %s, %zu cases; RVPlayer; wall time = diagnosis only)\n", suite.c_str(), files.size());
+  std::printf("%-5s %-9s %5s %3s %3s %3s %16s %14s %14s\n", "kind", "method", "cases", "TP", "FP", "FN",
+              "mean start err s", "replays/case", "wall s/case");
+  for (const auto& [kind, r] : rows) {
+    double err = 0.0;
+    for (double e : r.start_err_s) err += e;
+    char err_s[32];
+    if (r.start_err_s.empty()) std::snprintf(err_s, sizeof err_s, "-");
+    else std::snprintf(err_s, sizeof err_s, "%.2f", err / static_cast<double>(r.start_err_s.size()));
+    std::printf("%-5s %-9s %5d %3d %3d %3d %16s %14.1f %14.3f\n", kind.c_str(), "RVPlayer", r.cases, r.tp, r.fp, r.fn,
+                err_s, static_cast<double>(r.replays) / r.cases, r.wall_s / r.cases);
+    std::printf("%-5s %-9s %s\n", kind.c_str(), "SS", "not implemented");
+    std::printf("%-5s %-9s %s\n", kind.c_str(), "MAYDAY", "not implemented");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_attack_eval(const std::vector<std::string>& args) { return attack_eval(args); }
+
+}  // namespace rvp::cli
