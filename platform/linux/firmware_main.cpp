@@ -31,9 +31,8 @@
 #include "core/hil/hil_thread_step.hpp"
 #include "core/hil/hil_vehicle.hpp"
 #include "core/logger/adaptive_logger.hpp"
-#include "core/logger/gap_record_encoder.hpp"
 #include "platform/hil/erased_tail_device.hpp"
-#include "platform/hil/hil_log_setup.hpp"
+#include "platform/hil/hil_log_pipeline.hpp"
 #include "platform/linux/control_thread.hpp"
 #include "platform/linux/file_block_device.hpp"
 #include "platform/linux/file_byte_source.hpp"
@@ -48,6 +47,7 @@ using namespace rvp::platform::linux_os;
 constexpr uint32_t kLoopHz = 400;
 constexpr uint32_t kMaxStoreBufferSectors = 8;
 using Feed = hil::HilFeed<32, 64>;
+using Pipeline = rvp::platform::hil::HilLogPipeline<kMaxStoreBufferSectors>;
 
 struct Options {
   std::string in_dir = ".";
@@ -147,23 +147,13 @@ int main(int argc, char** argv) {
   static FileBlockDevice dev;
   st = dev.open(opt.log_path.c_str(), cfg.medium.sectors, cfg.medium.preferred_write_sectors);
   if (!ok(st)) return fail(opt.log_path.c_str(), st, 2);
-  if (cfg.medium.store_buffer_sectors > kMaxStoreBufferSectors) return fail("store buffer", Status::kNoSpace, 2);
   static rvp::platform::hil::ErasedTailDevice card(dev);
-  static uint8_t store_buffer[kMaxStoreBufferSectors * rvp::hal::BlockDevice::kSectorBytes];
-  static rvp::storage::LogStore store(card, store_buffer, cfg.medium.store_buffer_sectors,
-                                      rvp::platform::hil::store_config(cfg.medium));
-  st = store.mount();
-  if (!ok(st)) return fail("mount", st, 2);
-
-  static CopterAutopilot autopilot;
-  static AdaptiveLogger logger(g_ring, cfg.model,
-                               rvp::platform::hil::logger_config(cfg, store.diagnostics().boot_id));
-  static hil::HilVehicle vehicle(autopilot, logger);
-  static hil::HilWriterClock writer_clock;
-  static rvp::storage::LogWriter<LoggerRing> writer(g_ring, store, writer_clock, &encode_gap_record, nullptr,
-                                                    rvp::platform::hil::writer_config(cfg.medium));
+  static Pipeline pipeline(card, g_ring, cfg);
+  if (!ok(pipeline.mount_status())) return fail("mount", pipeline.mount_status(), 2);
+  hil::HilWriterClock& writer_clock = pipeline.clock();
+  rvp::storage::LogWriter<LoggerRing>& writer = pipeline.writer();
   static Feed feed(sensors, inputs);
-  static ControlContext ctx{&feed, &vehicle, &g_lock, opt.period_us, {false}, 0u, 0u, Status::kOk};
+  static ControlContext ctx{&feed, &pipeline.vehicle(), &g_lock, opt.period_us, {false}, 0u, 0u, Status::kOk};
 
   Status feed_st = feed.fill();
   ControlThread control;
@@ -187,7 +177,7 @@ int main(int argc, char** argv) {
   if (::truncate(opt.log_path.c_str(), image_bytes) != 0) return fail("truncate", Status::kIoError, 2);
   if (!ok(ctx.command_status)) return fail("HIL commands", ctx.command_status, 3);
 
-  const auto ld = logger.diagnostics();
+  const auto ld = pipeline.logger().diagnostics();
   const auto wd = writer.diagnostics();
   std::printf("hil_firmware_linux: ticks %lu records_stored %lu gaps %lu ring_drops_event %lu skipped_periods %lu "
               "starved_periods %lu realtime %d\n",

@@ -21,11 +21,7 @@ cd "$work/fly"
 RVP_M4_QEMU_ARGS="-icount shift=0,sleep=off" "$root/platform/stm32/qemu/run-m4.sh" "$elf" > m4.out
 cat m4.out
 awk '/_clocks/ { printf "%s instructions/tick: mean %d max %d (SysTick counts x 40)\n", $1, $3 * 40, $5 * 40 }' m4.out
-# Static RAM of the logger's own objects (symbol sizes in .bss/.data).
-total=0
-arm-none-eabi-nm -S -C "$elf" | grep -E '^[0-9a-f]+ [0-9a-f]+ [bBdD] ((\(anonymous namespace\)::g_ring)|main::(logger|writer|store|store_buffer))$' > syms.txt
-while read -r _addr size _type name; do
-  n=$((0x$size)); total=$((total + n))
-  printf '  %-40s %6d B\n' "$name" "$n"
-done < syms.txt
-echo "logger static RAM: $total B (ring + AdaptiveLogger + LogWriter + LogStore + store buffer)"
+# Static RAM of the logger's own objects: sizeof() as compiled for the M4, printed by the image
+# (the pipeline is one static object, so the symbol table shows only its total).
+awk '/^logger_ram_bytes/ { t = 0; for (i = 2; i < NF; i += 2) { printf "  %-14s %6d B\n", $i, $(i + 1); t += $(i + 1) }
+                           printf "logger static RAM: %d B (%.2f KiB)\n", t, t / 1024 }' m4.out

@@ -23,9 +23,8 @@
 #include "core/hil/hil_thread_step.hpp"
 #include "core/hil/hil_vehicle.hpp"
 #include "core/logger/adaptive_logger.hpp"
-#include "core/logger/gap_record_encoder.hpp"
 #include "platform/hil/erased_tail_device.hpp"
-#include "platform/hil/hil_log_setup.hpp"
+#include "platform/hil/hil_log_pipeline.hpp"
 #include "platform/stm32/boards/mps2_an386/board.hpp"
 #include "platform/stm32/semihost_block_device.hpp"
 #include "platform/stm32/semihost_file.hpp"
@@ -41,6 +40,7 @@ using Board = boards::Mps2An386;
 constexpr uint32_t kLoopHz = 400;
 constexpr uint32_t kMaxStoreBufferSectors = 8;
 using Feed = hil::HilFeed<32, 64>;
+using Pipeline = rvp::platform::hil::HilLogPipeline<kMaxStoreBufferSectors>;
 
 // Cost statistics of the control ISR, in processor clocks (SysTick counts).
 struct CostStats {
@@ -124,23 +124,13 @@ int main() {
   static SemihostBlockDevice dev;
   st = dev.open("onboard.rvlog", cfg.medium.sectors, cfg.medium.preferred_write_sectors);
   if (!ok(st)) return fail("onboard.rvlog", st, 2);
-  if (cfg.medium.store_buffer_sectors > kMaxStoreBufferSectors) return fail("store buffer", Status::kNoSpace, 2);
-  static uint8_t store_buffer[kMaxStoreBufferSectors * rvp::hal::BlockDevice::kSectorBytes];
   static rvp::platform::hil::ErasedTailDevice card(dev);
-  static rvp::storage::LogStore store(card, store_buffer, cfg.medium.store_buffer_sectors,
-                                      rvp::platform::hil::store_config(cfg.medium));
-  st = store.mount();
-  if (!ok(st)) return fail("mount", st, 2);
-
-  static CopterAutopilot autopilot;
-  static AdaptiveLogger logger(g_ring, cfg.model,
-                               rvp::platform::hil::logger_config(cfg, store.diagnostics().boot_id));
-  static hil::HilVehicle vehicle(autopilot, logger);
-  static hil::HilWriterClock writer_clock;
-  static rvp::storage::LogWriter<LoggerRing> writer(g_ring, store, writer_clock, &encode_gap_record, nullptr,
-                                                    rvp::platform::hil::writer_config(cfg.medium));
+  static Pipeline pipeline(card, g_ring, cfg);
+  if (!ok(pipeline.mount_status())) return fail("mount", pipeline.mount_status(), 2);
+  hil::HilWriterClock& writer_clock = pipeline.clock();
+  rvp::storage::LogWriter<LoggerRing>& writer = pipeline.writer();
   static Feed feed(sensors, inputs);
-  static ControlContext ctx{&feed, &vehicle, &g_lock, {}, {}, 0u, 0u, Status::kOk};
+  static ControlContext ctx{&feed, &pipeline.vehicle(), &g_lock, {}, {}, 0u, 0u, Status::kOk};
 
   Status feed_st = feed.fill();
   g_ctx.store(&ctx, std::memory_order_release);
@@ -159,7 +149,7 @@ int main() {
   if (!ok(ctx.command_status)) return fail("HIL commands", ctx.command_status, 3);
   if (!ok(flush_st)) return fail("flush", flush_st, 2);
 
-  const auto ld = logger.diagnostics();
+  const auto ld = pipeline.logger().diagnostics();
   const auto wd = writer.diagnostics();
   std::printf("hil_firmware_m4: ticks %lu records_stored %lu gaps %lu ring_drops_event %lu skipped_periods %lu starved_periods %lu\n",
               static_cast<unsigned long>(ld.ticks), static_cast<unsigned long>(wd.records_stored),
@@ -167,5 +157,9 @@ int main() {
               static_cast<unsigned long>(ctx.skipped_periods), static_cast<unsigned long>(ctx.starved_periods));
   print_cost("autopilot", ctx.autopilot_cost);
   print_cost("logger", ctx.logger_cost);
+  std::printf("logger_ram_bytes ring %lu logger %lu writer %lu store %lu store_buffer %lu\n",
+              static_cast<unsigned long>(sizeof(LoggerRing)), static_cast<unsigned long>(Pipeline::kLoggerBytes),
+              static_cast<unsigned long>(Pipeline::kWriterBytes), static_cast<unsigned long>(Pipeline::kStoreBytes),
+              static_cast<unsigned long>(Pipeline::kBufferBytes));
   return 0;
 }
