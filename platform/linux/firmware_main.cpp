@@ -27,6 +27,7 @@
 #include "core/control/copter_autopilot.hpp"
 #include "core/hil/hil_control_tick.hpp"
 #include "core/hil/hil_feed.hpp"
+#include "core/hil/hil_inputs_open.hpp"
 #include "core/hil/hil_lockstep.hpp"
 #include "core/hil/hil_thread_step.hpp"
 #include "core/hil/hil_vehicle.hpp"
@@ -44,7 +45,7 @@ using rvp::Status;
 using namespace rvp::core;
 using namespace rvp::platform::linux_os;
 
-constexpr uint32_t kLoopHz = 400;
+constexpr uint32_t kLoopHz = hil::kHilPlaybackRateHz;
 constexpr uint32_t kMaxStoreBufferSectors = 8;
 using Feed = hil::HilFeed<32, 64>;
 using Pipeline = rvp::platform::hil::HilLogPipeline<kMaxStoreBufferSectors>;
@@ -133,13 +134,9 @@ int main(int argc, char** argv) {
   if (!ok(inputs_src.open((opt.in_dir + "/hil_inputs.bin").c_str()))) return fail("hil_inputs.bin", Status::kIoError, 1);
   static hil::SensorStreamReader sensors(sensors_src);
   static hil::HilInputsReader inputs(inputs_src);
-  Status st = sensors.open();
-  if (!ok(st)) return fail("sensors.bin", st, 1);
-  st = inputs.open();
-  if (!ok(st)) return fail("hil_inputs.bin", st, 1);
-  if (sensors.header().vehicle != 1u || sensors.header().rate_hz != kLoopHz) {
-    return fail("sensors.bin: not a 400 Hz quad stream", Status::kUnsupported, 1);
-  }
+  const char* what = "";
+  Status st = hil::open_hil_inputs(sensors, inputs, &what);
+  if (!ok(st)) return fail(what, st, 1);
   const hil::HilConfig& cfg = inputs.config();
 
   // A fresh medium every run: the log must not depend on what a previous run left in the file.

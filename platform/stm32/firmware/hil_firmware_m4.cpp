@@ -19,6 +19,7 @@
 #include "core/control/copter_autopilot.hpp"
 #include "core/hil/hil_control_tick.hpp"
 #include "core/hil/hil_feed.hpp"
+#include "core/hil/hil_inputs_open.hpp"
 #include "core/hil/hil_lockstep.hpp"
 #include "core/hil/hil_thread_step.hpp"
 #include "core/hil/hil_vehicle.hpp"
@@ -37,7 +38,7 @@ using namespace rvp::core;
 using namespace rvp::platform::stm32;
 using Board = boards::Mps2An386;
 
-constexpr uint32_t kLoopHz = 400;
+constexpr uint32_t kLoopHz = hil::kHilPlaybackRateHz;
 constexpr uint32_t kMaxStoreBufferSectors = 8;
 using Feed = hil::HilFeed<32, 64>;
 using Pipeline = rvp::platform::hil::HilLogPipeline<kMaxStoreBufferSectors>;
@@ -112,13 +113,9 @@ int main() {
   static SemihostByteSource<1024> inputs_src(inputs_file);
   hil::SensorStreamReader sensors(sensors_src);
   hil::HilInputsReader inputs(inputs_src);
-  Status st = sensors.open();
-  if (!ok(st)) return fail("sensors.bin", st, 1);
-  st = inputs.open();
-  if (!ok(st)) return fail("hil_inputs.bin", st, 1);
-  if (sensors.header().vehicle != 1u || sensors.header().rate_hz != kLoopHz) {
-    return fail("sensors.bin: not a 400 Hz quad stream", Status::kUnsupported, 1);
-  }
+  const char* what = "";
+  Status st = hil::open_hil_inputs(sensors, inputs, &what);
+  if (!ok(st)) return fail(what, st, 1);
   const hil::HilConfig& cfg = inputs.config();
 
   static SemihostBlockDevice dev;
