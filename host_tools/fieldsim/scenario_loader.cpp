@@ -69,6 +69,28 @@ void check_sensor_vector(rvp::proto::Sensor s, const google::protobuf::RepeatedF
   }
 }
 
+// The identifier before the last ':' left of (line, column) in text, or "" if there is none.
+std::string field_before(const std::string& text, int line, int column) {
+  size_t begin_of_line = 0;
+  for (int i = 0; i < line; ++i) {
+    const size_t nl = text.find('\n', begin_of_line);
+    if (nl == std::string::npos) return "";
+    begin_of_line = nl + 1;
+  }
+  const size_t end_of_line = std::min(text.find('\n', begin_of_line), text.size());
+  const std::string row = text.substr(begin_of_line, end_of_line - begin_of_line);
+  const size_t col = std::min(row.size(), static_cast<size_t>(std::max(0, column)));
+  size_t colon = row.rfind(':', col);
+  if (colon == std::string::npos) return "";
+  size_t end = colon;
+  while (end > 0 && row[end - 1] == ' ') --end;
+  size_t begin = end;
+  while (begin > 0 && (std::isalnum(static_cast<unsigned char>(row[begin - 1])) != 0 || row[begin - 1] == '_')) {
+    --begin;
+  }
+  return row.substr(begin, end - begin);
+}
+
 }  // namespace
 
 rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::string& source_name) {
@@ -81,19 +103,8 @@ rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::str
     os << source_name << ":" << (errors.line_ + 1) << ":" << (errors.column_ + 1) << ": ";
     // Name the field whose value failed, from the source line (the parser says only "Expected
     // integer" for a bad value).
-    std::istringstream lines(text);
-    std::string line;
-    for (int i = 0; i <= errors.line_ && std::getline(lines, line); ++i) {
-    }
-    const size_t col = std::min(line.size(), static_cast<size_t>(std::max(0, errors.column_)));
-    const size_t colon = line.rfind(':', col > 0 ? col - 1 : 0);
-    if (colon != std::string::npos && colon < line.size()) {
-      size_t end = colon;
-      while (end > 0 && line[end - 1] == ' ') --end;
-      size_t begin = end;
-      while (begin > 0 && (std::isalnum(static_cast<unsigned char>(line[begin - 1])) != 0 || line[begin - 1] == '_')) --begin;
-      if (begin < end) os << "field '" << line.substr(begin, end - begin) << "': ";
-    }
+    const std::string field = field_before(text, errors.line_, errors.column_);
+    if (!field.empty()) os << "field '" << field << "': ";
     os << (errors.has_error_ ? errors.message_ : std::string("parse error"));
     throw ScenarioError(os.str());
   }
