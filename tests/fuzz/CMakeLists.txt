@@ -6,7 +6,12 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # HIL playback input: sensors.bin + hil_inputs.bin (core/hil).
-add_executable(hil_streams_fuzz hil_streams_fuzz.cpp)
+# The parsers' own sources are compiled into the target so that they, not only the harness, get
+# the coverage and sanitizer instrumentation (rvp_core is built without it).
+add_executable(hil_streams_fuzz hil_streams_fuzz.cpp
+  ${CMAKE_SOURCE_DIR}/core/hil/sensor_stream_reader.cpp
+  ${CMAKE_SOURCE_DIR}/core/hil/hil_inputs_format.cpp
+  ${CMAKE_SOURCE_DIR}/core/hil/hil_inputs_reader.cpp)
 target_link_libraries(hil_streams_fuzz PRIVATE rvp_core rvp_platform_linux)
 target_compile_options(hil_streams_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(hil_streams_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
