@@ -10,6 +10,11 @@ if(RVP_SANITIZE AND RVP_IS_HOST)
   string(REPLACE ";" "," _rvp_san "${RVP_SANITIZE}")
   add_compile_options(-fsanitize=${_rvp_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_rvp_san})
+  if("undefined" IN_LIST RVP_SANITIZE)
+    # UBSan's vptr check needs RTTI, which core/ hal/ storage/ platform/ are built without by design.
+    add_compile_options(-fno-sanitize=vptr)
+    add_link_options(-fno-sanitize=vptr)
+  endif()
 endif()
 
 # Eigen is header-only: use the Debian headers directly on every target (find_package would look
