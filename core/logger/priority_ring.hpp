@@ -42,8 +42,9 @@
 // private to their side. Not guaranteed: a second producer or consumer is undefined behaviour.
 //
 // RAM: sizeof(PriorityRing<>) with defaults (event 64, state 8, bulk 16, gap 4) = 92 slots of
-// 128 B + 4 x 256 B of lane indices + ~200 B of producer/consumer state = 13 056 B (x86-64,
-// A7 and M4), pinned below. Complexity of every call O(kLaneCount). Allocates no. Blocks no.
+// 128 B + 4 lane index blocks + producer/consumer state. x86-64 and A7 (64 B padding): 11 776 +
+// 4 x 256 + 256 = 13 056 B. M4 (no padding, spsc_ring.hpp): 11 776 + 4 x 24 + 144 = 12 016 B.
+// Both pinned below. Complexity of every call O(kLaneCount). Allocates no. Blocks no.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -249,14 +250,14 @@ class PriorityRing {
     return true;
   }
 
-  // Lanes (each on its own cache lines, see SpscRing).
+  // Lanes (each index word on its own kDestructiveInterferenceBytes block, see SpscRing).
   SpscRing<RingRecord, kGapCap> gap_;
   SpscRing<RingRecord, kEventCap> event_;
   SpscRing<RingRecord, kStateCap> state_;
   SpscRing<RingRecord, kBulkCap> bulk_;
 
   // Producer-private state and producer-written counters (one line group).
-  alignas(kCacheLineBytes) GapInfo pending_{};
+  alignas(kPaddedAlign<GapInfo>) GapInfo pending_{};
   uint32_t producer_seq_{0};
   std::atomic<uint32_t> pending_count_{0};
   std::atomic<uint32_t> gaps_published_{0};
@@ -265,13 +266,15 @@ class PriorityRing {
   std::atomic<uint32_t> dropped_by_kind_[kRingKindCount]{};
 
   // Consumer-private.
-  alignas(kCacheLineBytes) uint32_t consumer_seq_{0};
+  alignas(kPaddedAlign<uint32_t>) uint32_t consumer_seq_{0};
 };
 
 // Default logger ring: 92 slots of 128 B.
 using LoggerRing = PriorityRing<>;
-static_assert(sizeof(SpscRing<RingRecord, 64>) == 256 + 64 * 128, "SpscRing layout");
+static_assert(sizeof(SpscRing<RingRecord, 64>) == kSpscIndexBytes<RingRecord> + 64 * 128, "SpscRing layout");
 static_assert(sizeof(LoggerRing) <= 13312, "LoggerRing RAM budget (13 KiB)");
+// M-profile: no padding (spsc_ring.hpp); the logger's 16 KiB M4 budget counts on this figure.
+static_assert(kDestructiveInterferenceBytes != 4u || sizeof(LoggerRing) <= 12032, "M4 LoggerRing RAM budget");
 static_assert(std::is_trivially_destructible_v<LoggerRing>, "a static ring needs no atexit destructor");
 
 }  // namespace rvp::core

@@ -7,8 +7,11 @@
 //
 // Limits: N is a power of two, 2 <= N <= 2^30; all N slots are usable. T may be non-trivial
 // (constructed in place, destroyed on pop or when the ring is destroyed).
-// RAM: 4 cache lines (256 B) of indices + N slots, rounded up to 64 B;
-//      sizeof(SpscRing<T, N>) == 256 + round_up(N * sizeof(T), 64) for sizeof(T) % 64 == 0 types.
+// RAM: the index block + N slots, where the index block is 4 x kDestructiveInterferenceBytes
+//      (256 B on x86-64 / Cortex-A) or, on M-profile targets (no padding), 5 words rounded up to
+//      alignof(T) (24 B for the logger's RingRecord); kSpscIndexBytes<T> below is that block and
+//      sizeof(SpscRing<T, N>) == kSpscIndexBytes<T> + N * sizeof(T) for sizeof(T) % 64 == 0 types
+//      (checked by static_assert at the instantiation in priority_ring.hpp and by the tests).
 //
 // ---------------------------------------------------------------------------------------------
 // Memory-order contract (read this before touching the code)
@@ -45,9 +48,14 @@
 // undefined behaviour (a data race on the cached copies and on the slots) — not detected.
 // The destructor must not run concurrently with either side.
 //
-// Padding: each of the four index words sits on its own 64-byte line (A7/x86 caches; STYLE.md
-// §13) so that the producer's writes do not invalidate the consumer's private cache and vice
-// versa. On the M4 (no data cache) this costs 240 B and is kept for uniformity.
+// Padding: each of the four index words sits on its own kDestructiveInterferenceBytes block so
+// that the producer's writes do not invalidate the consumer's private cache line and vice versa
+// (STYLE.md §13). The size is chosen per target in ONE place, below: 64 B on x86-64 and
+// Cortex-A (A7 L1 lines are 64 B and the part may be multi-core); no padding on M-profile ARM —
+// the Cortex-M4F has no data cache, and on any Cortex-M the producer (ISR) and the consumer
+// (thread mode) share one core, so there is no coherence traffic to avoid. The padding cost
+// 4 x 240 B in the M4 logger ring, which the 16 KiB logger RAM budget (issue 5) cannot afford.
+// Layout does not affect behaviour: the memory-order contract above is the same on every target.
 #pragma once
 #include <atomic>
 #include <cstddef>
@@ -60,7 +68,18 @@
 
 namespace rvp::core {
 
-inline constexpr std::size_t kCacheLineBytes = 64;
+// Destructive-interference size (see "Padding" above) — the one per-target choice. Not
+// std::hardware_destructive_interference_size: GCC warns that it varies with -mtune, and it is 64
+// on arm-none-eabi too, which is exactly the M4 waste this avoids.
+#if defined(__ARM_ARCH_PROFILE) && (__ARM_ARCH_PROFILE == 'M')
+inline constexpr std::size_t kDestructiveInterferenceBytes = 4;  // Cortex-M: no padding
+#else
+inline constexpr std::size_t kDestructiveInterferenceBytes = 64;  // x86-64, Cortex-A7
+#endif
+// Alignment that keeps T's own requirement and adds the target's padding.
+template <class T>
+inline constexpr std::size_t kPaddedAlign =
+    alignof(T) > kDestructiveInterferenceBytes ? alignof(T) : kDestructiveInterferenceBytes;
 
 namespace detail {
 
@@ -213,15 +232,21 @@ class SpscRingCore {
   static constexpr uint32_t kMask = N - 1u;
   using Slot = SpscSlot<T>;
 
-  alignas(kCacheLineBytes) std::atomic<uint32_t> write_idx_{0};   // producer writes
-  alignas(kCacheLineBytes) uint32_t read_idx_cache_{0};           // producer-private
-  alignas(kCacheLineBytes) std::atomic<uint32_t> read_idx_{0};    // consumer writes
-  alignas(kCacheLineBytes) uint32_t write_idx_cache_{0};          // consumer-private
-  std::atomic<uint32_t> high_water_{0};                           // consumer writes
-  alignas(kCacheLineBytes) Slot slots_[N];
+  alignas(kPaddedAlign<uint32_t>) std::atomic<uint32_t> write_idx_{0};  // producer writes
+  alignas(kPaddedAlign<uint32_t>) uint32_t read_idx_cache_{0};          // producer-private
+  alignas(kPaddedAlign<uint32_t>) std::atomic<uint32_t> read_idx_{0};   // consumer writes
+  alignas(kPaddedAlign<uint32_t>) uint32_t write_idx_cache_{0};         // consumer-private
+  std::atomic<uint32_t> high_water_{0};                                 // consumer writes
+  alignas(kPaddedAlign<Slot>) Slot slots_[N];
 };
 
 }  // namespace detail
+
+// Bytes in front of the slots (the index block) for element type T, on this target.
+// Three padded words, then write_idx_cache_ + high_water_ (8 B), rounded up to the slot alignment.
+template <class T>
+inline constexpr std::size_t kSpscIndexBytes =
+    (3u * kPaddedAlign<uint32_t> + 2u * sizeof(uint32_t) + kPaddedAlign<T> - 1u) / kPaddedAlign<T> * kPaddedAlign<T>;
 
 // The ring. For trivially destructible T it is trivially destructible itself; otherwise its
 // destructor destroys the elements still queued (must not run concurrently with either side).

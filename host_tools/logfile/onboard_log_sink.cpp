@@ -13,7 +13,8 @@
 
 namespace rvp::logfile {
 namespace {
-constexpr uint32_t kStoreBufferSectors = 8;
+// The store buffer the M4 image has (core/hil/hil_config.hpp: one default, trade-off there).
+constexpr uint32_t kStoreBufferSectors = core::hil::HilLogMedium{}.store_buffer_sectors;
 }  // namespace
 
 uint32_t OnboardLogSink::sectors_for_flight(double duration_s, double loop_rate_hz) {

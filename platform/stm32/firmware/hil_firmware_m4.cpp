@@ -39,7 +39,9 @@ using namespace rvp::platform::stm32;
 using Board = boards::Mps2An386;
 
 constexpr uint32_t kLoopHz = hil::kHilPlaybackRateHz;
-constexpr uint32_t kMaxStoreBufferSectors = 8;
+// The recorded medium's buffer must not exceed it (the pipeline refuses); the default of rvplayer
+// fly (core/hil/hil_config.hpp, 4 sectors = 2 KiB, trade-off documented there).
+constexpr uint32_t kMaxStoreBufferSectors = hil::HilLogMedium{}.store_buffer_sectors;
 using Feed = hil::HilFeed<32, 64>;
 using Pipeline = rvp::platform::hil::HilLogPipeline<kMaxStoreBufferSectors>;
 

@@ -122,9 +122,19 @@ TEST(SpscRing, TryPushWithFillsInPlace) {
 }
 
 TEST(SpscRing, IndexWordsSitOnSeparateCacheLines) {
-  // 4 index lines + the slots; a layout change that packs the indices together fails here.
-  EXPECT_EQ(sizeof(SpscRing<uint64_t, 8>), 4u * 64u + 64u);
-  EXPECT_EQ(alignof(SpscRing<uint64_t, 8>), 64u);
+  // x86-64 / Cortex-A: 4 index lines + the slots; a layout change that packs the indices
+  // together fails here. M-profile (no data cache, one core): no padding, 5 words + slots.
+  using rvp::core::kDestructiveInterferenceBytes;
+  using rvp::core::kSpscIndexBytes;
+  if (kDestructiveInterferenceBytes == 64u) {
+    EXPECT_EQ(sizeof(SpscRing<uint64_t, 8>), 4u * 64u + 64u);
+    EXPECT_EQ(alignof(SpscRing<uint64_t, 8>), 64u);
+  } else {
+    EXPECT_EQ(kDestructiveInterferenceBytes, 4u);
+    EXPECT_EQ(sizeof(SpscRing<uint64_t, 8>), 24u + 64u);
+    EXPECT_EQ(sizeof(SpscRing<uint32_t, 8>), 20u + 32u);
+  }
+  EXPECT_EQ(sizeof(SpscRing<uint64_t, 8>), kSpscIndexBytes<uint64_t> + 64u);
 }
 
 }  // namespace
