@@ -178,6 +178,7 @@ void AdaptiveLogger::tick(uint64_t t_us, const SensorFrame& raw, const VehicleSt
     }
     if (state_due) {
       encode_and_push(Lane::kState, pb::RecordKind::kState, t_us, make_state_record(t_us, s));
+      observer_.anchor();  // the replayer synchronises to this record (step_deviation.hpp)
       if (cfg_.log_raw_sensors && cfg_.raw_sensors_with_state && raw_ok) {
         log_raw_sensors(t_us, raw);
       }
@@ -206,7 +207,9 @@ AdaptiveLoggerDiagnostics AdaptiveLogger::diagnostics() const noexcept {
   return d;
 }
 
-static_assert(sizeof(AdaptiveLogger) <= 576, "AdaptiveLogger RAM budget (excluding the ring)");
+// 640: the ShadowPrediction (a VehicleState) and the running mean of d^ added ~84 B to the 504 B
+// (M4) of before; the M4 logger total stays < 16 KiB (platform/stm32/firmware/README.md).
+static_assert(sizeof(AdaptiveLogger) <= 640, "AdaptiveLogger RAM budget (excluding the ring)");
 static_assert(pb::kMaxFramedStateBytes <= RingRecord::kMaxPayloadBytes, "State fits a ring slot");
 static_assert(pb::kMaxFramedDisturbanceBytes <= RingRecord::kMaxPayloadBytes, "Disturbance fits a slot");
 static_assert(pb::kMaxFramedEventBytes <= RingRecord::kMaxPayloadBytes, "Event fits a ring slot");

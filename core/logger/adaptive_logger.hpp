@@ -4,9 +4,11 @@
 //   1. non-finite guard: a tick whose s or u has a NaN/inf logs nothing model-related, is
 //      counted, and resets the shadow model (NaN never reaches the log); raw sensor readings
 //      with a NaN/inf are not logged that tick (counted);
-//   2. DisturbanceObserver: d^ (Eq. 3) and E^i(t) against the prediction the replayer would
-//      make, model + the last LOGGED d^ (zero-order hold; our reading of Eq. 4-5, see
-//      core/logger/step_deviation.hpp — the same function sysid profiles E_max with);
+//   2. DisturbanceObserver: d^ (Eq. 3, averaged since the last Disturbance record) and E^i(t),
+//      the drift of the prediction the replayer would make since its last synchronisation —
+//      model + the last LOGGED d^ (zero-order hold), re-anchored at every Disturbance and State
+//      record (our reading of Eq. 4-5: core/logger/step_deviation.hpp ShadowPrediction — the
+//      same code sysid profiles E_max with);
 //   3. alpha(t) by Eq. 5 with the model's E_max; PhaseAccumulator: due when sum(alpha) crosses 1;
 //   4. when due: a Disturbance record into the bulk lane; the observer then holds that d^;
 //   5. a State record at the base rate (default 2 Hz, exact integer schedule, first tick
@@ -48,8 +50,10 @@
 // Complexity: tick() O(1): one model derivative, 12 divisions, <= 3 record encodes of <= 112 B
 // (about 2x the bytes for the measuring pass) and memcpy into the ring. Worst-case tick cost and
 // RAM (measured, see `rvplayer eval log-size` / tests): host x86-64 median ~1-3 us per tick at
-// alpha = 1 (all three records); RAM: sizeof(AdaptiveLogger) <= 576 B (static_assert in the .cpp)
-// plus the LoggerRing (13 056 B) — 13.5 KiB, inside the 16 KiB M4 budget; stack < 400 B.
+// alpha = 1 (all three records); RAM: sizeof(AdaptiveLogger) <= 640 B (static_assert in the .cpp)
+// plus the LoggerRing (13 056 B on x86-64/A7, 12 016 B on the M4: no cache-line padding there,
+// spsc_ring.hpp); the M4 logger total with writer, store and its 4-sector buffer is measured in
+// platform/stm32/firmware/README.md (16 KiB budget); stack < 400 B.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -67,7 +71,9 @@ namespace rvp::core {
 
 struct AdaptiveLoggerConfig {
   uint32_t loop_rate_hz = 400;     // f_m: 400 quad, 50 rover
-  uint32_t state_rate_mhz = 2000;  // base State-record rate in millihertz (2 Hz)
+  // Base State-record rate in millihertz (2 Hz). sysid profiles E_max with shadow anchors at
+  // kDefaultStateRateMhz: another rate here makes alpha relative to a different horizon.
+  uint32_t state_rate_mhz = kDefaultStateRateMhz;
   float alpha_min = 0.0f;          // floor of alpha (0: paper behaviour)
   bool log_raw_sensors = true;     // RawSensors records at all
   // Where they go: false = with every Disturbance record (issue 5 wording), true = with every

@@ -20,7 +20,8 @@ DisturbanceObserver::DisturbanceObserver(const LoggerModel& model, uint32_t loop
     : model_(model),
       // inv_dt = f_m is exact in binary32, so the finite difference is scaled exactly.
       dt_s_(1.0f / static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)),
-      inv_dt_(static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)) {
+      inv_dt_(static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)),
+      shadow_(model_vehicle(model.vehicle)) {
   lag_ = model.vehicle == pb::VehicleType::kRover ? model::rover_command_lag(model.rover, dt_s_)
                                                   : model::quad_command_lag(model.quad, dt_s_);
 }
@@ -42,12 +43,20 @@ DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const Act
     const StepDeviation dev =
         step_deviation(model_vehicle(model_.vehicle), prev_s_, derivative(prev_s_, z), s, held_, dt_s_, inv_dt_);
     for (int i = 0; i < 3; ++i) {
-      est.lin_accel_ned_mps2[i] = dev.d.lin_accel_ned_mps2[i];
-      est.ang_accel_body_radps2[i] = dev.d.ang_accel_body_radps2[i];
+      sum_d_[i] += dev.d.lin_accel_ned_mps2[i];
+      sum_d_[3 + i] += dev.d.ang_accel_body_radps2[i];
     }
-    for (uint32_t i = 0; i < kLoggedStateCount; ++i) {
-      est.pred_err[i] = dev.e[i];
+    n_sum_ += 1u;
+    const float inv_n = 1.0f / static_cast<float>(n_sum_);
+    for (int i = 0; i < 3; ++i) {
+      est.lin_accel_ned_mps2[i] = sum_d_[i] * inv_n;
+      est.ang_accel_body_radps2[i] = sum_d_[3 + i] * inv_n;
     }
+    if (!shadow_.anchored()) {
+      shadow_.anchor(prev_s_);
+    }
+    shadow_.advance(derivative(shadow_.state(), z), held_, dt_s_);
+    shadow_.deviation(s, est.pred_err);
     est.valid = true;
   }
   prev_s_ = s;
@@ -61,6 +70,8 @@ void DisturbanceObserver::hold(const DisturbanceEstimate& d) noexcept {
     held_.lin_accel_ned_mps2[i] = d.lin_accel_ned_mps2[i];
     held_.ang_accel_body_radps2[i] = d.ang_accel_body_radps2[i];
   }
+  clear_mean();
+  anchor();
 }
 
 }  // namespace rvp::core

@@ -24,6 +24,10 @@
 
 namespace rvp::core {
 
+// The default base rate of State records (2 Hz, paper §III-B) in millihertz — also the anchor
+// rate sysid profiles E_max with (step_deviation.hpp ShadowPrediction).
+inline constexpr uint32_t kDefaultStateRateMhz = 2000;
+
 // Eq. 5. `e` and `e_max` have kLoggedStateCount entries; non-finite e counts as "beyond E_max".
 // Complexity O(12). Allocates no. Callable from any context.
 float adaptive_alpha(const float* e, const float* e_max) noexcept;

@@ -55,4 +55,41 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
   return out;
 }
 
+void ShadowPrediction::advance(const VehicleState& deriv_m, const HeldDisturbance& held, float dt_s) noexcept {
+  VehicleState n{};
+  for (int i = 0; i < 3; ++i) {
+    n.pos_ned_m[i] = shadow_.pos_ned_m[i] + dt_s * deriv_m.pos_ned_m[i];
+    n.vel_ned_mps[i] = shadow_.vel_ned_mps[i] + dt_s * deriv_m.vel_ned_mps[i];
+    n.euler_rad[i] = shadow_.euler_rad[i] + dt_s * deriv_m.euler_rad[i];
+    n.rates_body_radps[i] = shadow_.rates_body_radps[i] + dt_s * deriv_m.rates_body_radps[i];
+    n.vel_ned_mps[i] += dt_s * held.lin_accel_ned_mps2[i];
+    n.rates_body_radps[i] += dt_s * held.ang_accel_body_radps2[i];
+  }
+  n.euler_rad[2] = math::wrap_pi(n.euler_rad[2]);
+  if (vehicle_ == model::ModelVehicle::kRover) {  // planar, as the replayer's rover
+    n.vel_ned_mps[2] = 0.0f;
+    n.rates_body_radps[0] = 0.0f;
+    n.rates_body_radps[1] = 0.0f;
+  }
+  shadow_ = n;
+}
+
+void ShadowPrediction::deviation(const VehicleState& now, float* e) const noexcept {
+  float measured[kStepStateCount];
+  float predicted[kStepStateCount];
+  flatten(now, measured);
+  flatten(shadow_, predicted);
+  for (uint32_t i = 0; i < kStepStateCount; ++i) {
+    e[i] = math::fabs(measured[i] - predicted[i]);
+  }
+  e[8] = math::fabs(math::wrap_pi(measured[8] - predicted[8]));
+  if (vehicle_ == model::ModelVehicle::kRover) {
+    for (uint32_t i = 0; i < kStepStateCount; ++i) {
+      if (!model::model_uses_state(vehicle_, static_cast<int>(i))) {
+        e[i] = 0.0f;
+      }
+    }
+  }
+}
+
 }  // namespace rvp::core

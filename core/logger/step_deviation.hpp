@@ -1,6 +1,8 @@
-// step_deviation: one control step's disturbance estimate (paper Eq. 3) and prediction deviation
-// E^i (Eq. 4-5) — THE definition shared by the on-board logger (DisturbanceObserver) and sysid's
-// E_max profiling (host_tools/sysid/model_evaluation.cpp), so E_max and E are the same quantity.
+// step_deviation: one control step's disturbance estimate (paper Eq. 3) and one-step prediction
+// deviation; ShadowPrediction (below): the deviation E^i of Eq. 4-5 that decides the logging rate —
+// both shared by the on-board logger (DisturbanceObserver) and sysid's E_max profiling
+// (host_tools/sysid/model_evaluation.cpp), so E_max and E are the same quantity.
+// (The one-step e[] below is kept as a diagnostic; the rate uses ShadowPrediction.)
 //
 //   d^(t)   = (v(t) - v(t-1)) / dt - v_dot_m(s(t-1), z(t))        linear, NED   (Eq. 3)
 //             (w(t) - w(t-1)) / dt - w_dot_m(s(t-1), z(t))        angular, body
@@ -53,5 +55,52 @@ struct StepDeviation {
 StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
                              const VehicleState& now, const HeldDisturbance& held, float dt_s,
                              float rate_hz) noexcept;
+
+// ---------------------------------------------------------------------------------------------
+// ShadowPrediction — THE deviation E^i(t) that decides the logging rate (Eq. 4-5), shared by the
+// logger (DisturbanceObserver) and sysid's E_max profiling (host_tools/sysid/model_evaluation.cpp).
+//
+//   anchor:   s^(t_a) = s(t_a)                        at every record the replayer learns from
+//   advance:  s^(t)   = step(s^(t-1), z(t)) + dt * [0, d_held, 0, d_held]    (explicit Euler,
+//             the replayer's VirtualVehicle::step in the same operation order)
+//   E^i(t)    = |s^i(t) - s^i(t)|  (yaw wrapped; rover: states its model does not use are 0)
+//
+// WHY NOT THE ONE-STEP DEVIATION (the definition before): |s(t) - step(s(t-1))| is dominated by
+// per-tick estimator / gyro noise (velocity differences at 400 Hz), and E_max = Q3 + 1.5 IQR of
+// that same noise puts alpha at ~0.3 per state — ~0.75 as the max over 12 states — in ANY flight,
+// calm or not (measured: 50 % / 29 % reduction). The paper's intent is "low rate while the model
+// predicts the vehicle": the replayer predicts open-loop from its last synchronisation with model
+// + the last logged disturbance, so E is the drift of exactly that prediction. Measurement noise
+// does not accumulate in it (it appears once, not divided by dt); an unlogged disturbance change
+// does (linearly in velocity/rates, quadratically in position/attitude) and raises alpha until the
+// logger logs it. Anchors: the logger re-anchors at every Disturbance sample and every State record
+// (the replayer synchronises to State records; after a Disturbance sample the prediction it can
+// make is new). E_max (sysid): the same shadow on the profile flights, anchored at every State
+// record of the default base rate only and carrying NO disturbance (d_held = 0) — the model's
+// normal unaided drift over one base interval, i.e. "the maximum deviation in normal situations"
+// of the paper's model prediction. In flight the held disturbance removes what the replayer
+// already knows, so a steady wind costs nothing once logged and a gust of the size of the
+// profile's normal drift drives alpha to 1 (f_m).
+// float32, core/math only. Complexity O(12) per call. Allocates no. Callable from: its owner.
+class ShadowPrediction {
+ public:
+  explicit ShadowPrediction(model::ModelVehicle vehicle) noexcept : vehicle_(vehicle) {}
+  void anchor(const VehicleState& s) noexcept {
+    shadow_ = s;
+    anchored_ = true;
+  }
+  void invalidate() noexcept { anchored_ = false; }
+  bool anchored() const noexcept { return anchored_; }
+  const VehicleState& state() const noexcept { return shadow_; }
+  // One tick: deriv_m = the model derivative at state() with this tick's lagged command z(t).
+  void advance(const VehicleState& deriv_m, const HeldDisturbance& held, float dt_s) noexcept;
+  // E^i(t) of the advanced shadow against the measured state (kStepStateCount entries).
+  void deviation(const VehicleState& now, float* e) const noexcept;
+
+ private:
+  model::ModelVehicle vehicle_;
+  bool anchored_ = false;
+  VehicleState shadow_{};
+};
 
 }  // namespace rvp::core

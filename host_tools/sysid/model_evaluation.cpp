@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/logger/rate_policy.hpp"
 #include "core/logger/step_deviation.hpp"
 #include "core/math/basic.hpp"
 #include "host_tools/sysid/lagged_commands.hpp"
@@ -50,20 +51,25 @@ TraceEvaluation evaluate_trace(const rvp::core::model::IdentifiedModel& m, const
   ev.state.resize(n);
   ev.one_step.assign(n, StateArray{});
   ev.logger_e.assign(n, StateArray{});
-  const auto rate_hz = static_cast<float>(std::lround(1.0 / t.dt_s()));
-  rvp::core::HeldDisturbance held{};  // d̂(k−1): what a full-rate logger last logged
+  const auto rate_hz = static_cast<uint32_t>(std::lround(1.0 / t.dt_s()));
+  // E^i for E_max: the logger's ShadowPrediction (core/logger/step_deviation.hpp), anchored at
+  // every State record of the default base rate (the logger's own FixedRateSchedule) and carrying
+  // no disturbance — the model's normal unaided drift over one base interval.
+  const rvp::core::HeldDisturbance no_disturbance{};
+  rvp::core::ShadowPrediction shadow(m.vehicle);
+  rvp::core::FixedRateSchedule anchors(rate_hz, rvp::core::kDefaultStateRateMhz);
   for (size_t k = 0; k < n; ++k) {
     const VehicleState& s = t.samples[k].est;
     raw[k] = to_array(rvp::core::model::model_derivative(m, s, z[k]));
     ev.state[k] = to_array(s);
-    if (k == 0) continue;
-    const rvp::core::StepDeviation dev = rvp::core::step_deviation(
-        m.vehicle, t.samples[k - 1].est, rvp::core::model::model_derivative(m, t.samples[k - 1].est, z[k]), s, held,
-        dt, rate_hz);
-    if (k >= 2) {
-      for (size_t i = 0; i < 12; ++i) ev.logger_e[k][i] = dev.e[i];
+    if (k >= 1 && shadow.anchored()) {
+      shadow.advance(rvp::core::model::model_derivative(m, shadow.state(), z[k]), no_disturbance, dt);
+      float e[rvp::core::kStepStateCount];
+      shadow.deviation(s, e);
+      for (size_t i = 0; i < 12; ++i) ev.logger_e[k][i] = e[i];
     }
-    held = dev.d;
+    if (anchors.step()) shadow.anchor(s);
+    if (k == 0) continue;
     if (!ev.measured.valid[k]) continue;
     const StateArray pred = to_array(rvp::core::model::model_step(m, t.samples[k - 1].est, z[k], dt));
     for (size_t i = 0; i < 12; ++i) {

@@ -1,10 +1,11 @@
 // Model evaluation over profile traces: the model's derivative ṡ_m against the measured ṡ
 // (R² per state, the residual d̂ = ṡ − ṡ_m of paper Eq. 3), the one-step prediction deviation
 // |s^i(t) − ŝ^i(t)| with ŝ(t) = step(s(t−1), z(t)) (yaw wrapped) for the NRMSE, and the logger's
-// E^i(t) for E_max^i = Q3 + 1.5·IQR (paper Eq. 5 inputs): computed by the SAME core function the
-// on-board logger uses (core/logger/step_deviation.hpp: model + held disturbance, here held =
-// d̂(t−1), i.e. the logger at full rate), so E_max and the logger's E are one quantity. The model
-// is fed exactly as core/model/command_lag.hpp prescribes. Host only.
+// E^i(t) for E_max^i = Q3 + 1.5·IQR (paper Eq. 5 inputs): computed by the SAME core code the
+// on-board logger uses (core/logger/step_deviation.hpp ShadowPrediction: the replayer's open-loop
+// prediction since its last synchronisation; here anchored at the default 2 Hz State records and
+// without disturbance: the model's normal unaided drift), so E_max and E are one quantity.
+// The model is fed exactly as core/model/command_lag.hpp prescribes. Host only.
 // Complexity O(samples · log samples) (quartiles sort) / Allocates per trace / any thread.
 #pragma once
 #include <array>

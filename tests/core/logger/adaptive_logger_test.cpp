@@ -93,10 +93,15 @@ TEST(AdaptiveLogger, StateRecordsComeAtExactlyTheBaseRate) {
 
 TEST(AdaptiveLogger, SteadyDisturbanceIsLoggedOnceThenHeld) {
   // The vehicle is the model plus a constant force: after the first sample the replayer's
-  // prediction (model + held d^) is exact, so alpha drops to ~0 and no more samples are due.
+  // prediction (model + held d^) is exact up to float rounding, so alpha drops to ~0 and (almost)
+  // no more samples are due. A step change (gust) drives alpha up within ticks: the first sample
+  // after it carries the mean since the last sample (still mostly the old force), so alpha stays
+  // high and the next samples log the new force; then the prediction is exact again.
   LoggerRing ring;
   LoggerModel m = rvp::test::synthetic_quad_model();
-  for (float& e : m.e_max) e = 1e-4f;  // tight: any unexplained change shows
+  // dt * |a| per tick of unexplained acceleration: the gust moves vel E by 3.5e-3 m/s per tick
+  // (alpha 0.35, 0.7, 1 ...); float rounding of the 0.5 s shadow stays ~1e-5 (alpha ~1e-3).
+  for (float& e : m.e_max) e = 1e-2f;
   AdaptiveLoggerConfig cfg;
   AdaptiveLogger logger(ring, m, cfg);
   ModelTrajectory v(m, 400);
@@ -110,15 +115,75 @@ TEST(AdaptiveLogger, SteadyDisturbanceIsLoggedOnceThenHeld) {
   }
   std::vector<uint64_t> dist_t;
   for (const Popped& p : out) {
-    if (p.kind == kDist) dist_t.push_back(p.t_us);
+    if (p.kind == kDist) dist_t.push_back(p.t_us / 2500u);  // tick index
   }
-  // Tick 1 (first estimate, held 0) and the tick whose step carried the change (tick 1001).
-  ASSERT_EQ(dist_t.size(), 2u);
-  EXPECT_EQ(dist_t[0], 2500u);
-  EXPECT_EQ(dist_t[1], 1001u * 2500u);
+  // Tick 2 (alpha 0.375 + 0.75 crosses 1), the gust's second tick (0.35 + 0.7) and tick 1004
+  // (the new force); at most one rounding-driven sample in the remaining ~1000 ticks.
+  ASSERT_GE(dist_t.size(), 3u);
+  ASSERT_LE(dist_t.size(), 4u);
+  EXPECT_EQ(dist_t[0], 2u);
+  EXPECT_EQ(dist_t[1], 1002u);
+  EXPECT_EQ(dist_t[2], 1004u);
   const AdaptiveLoggerDiagnostics d = logger.diagnostics();
-  EXPECT_EQ(d.alpha_histogram[kAlphaHistogramBins - 1], 2u);
+  EXPECT_LE(d.alpha_histogram[kAlphaHistogramBins - 1], 3u);
   EXPECT_GE(d.alpha_histogram[0], 1990u);
+}
+
+TEST(AdaptiveLogger, NoisyCalmFlightLogsDisturbanceAtALowRateAndAStepRaisesItToFullRate) {
+  // Measurement noise (velocity 5 mm/s, gyro 5 mrad/s, uniform) on a calm model flight: the
+  // per-tick deviation of the old definition was noise / E_max ~ 0.3 all the time (~120 Hz); the
+  // shadow prediction does not accumulate noise, so with E_max at the size of a normal drift the
+  // rate stays low. A 3 m/s^2 step disturbance then raises the rate to f_m (every tick) at once.
+  LoggerRing ring;
+  LoggerModel m = rvp::test::synthetic_quad_model();
+  const float e_max[kLoggedStateCount] = {0.05f, 0.05f, 0.05f, 0.1f, 0.1f, 0.1f,
+                                          0.02f, 0.02f, 0.02f, 0.1f, 0.1f, 0.1f};
+  for (uint32_t i = 0; i < kLoggedStateCount; ++i) m.e_max[i] = e_max[i];
+  AdaptiveLoggerConfig cfg;
+  AdaptiveLogger logger(ring, m, cfg);
+  ModelTrajectory v(m, 400);
+  uint32_t x = 2463534242u;  // xorshift32: deterministic noise, drawn into locals
+  const auto noise = [&x](float amp) {
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    return amp * (static_cast<float>(x & 0xffffu) / 32768.0f - 1.0f);
+  };
+  std::vector<Popped> out;
+  uint32_t calm = 0, step_window = 0, impact = 0;
+  for (uint32_t t = 0; t < 4000; ++t) {
+    if (t == 2000) v.set_disturbance(3.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f);
+    if (t == 3000) v.set_disturbance(3.0f, 0.0f, 60.0f, 0.0f, 0.0f, 0.0f);  // an impact
+    if (t == 3004) v.set_disturbance(3.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f);
+    VehicleState s = v.state();
+    for (int i = 0; i < 3; ++i) {
+      const float nv = noise(0.005f);
+      const float nw = noise(0.005f);
+      s.vel_ned_mps[i] += nv;
+      s.rates_body_radps[i] += nw;
+    }
+    const size_t before = out.size();
+    logger.tick(v.t_us(), frame_at(v.t_us()), s, v.command());
+    drain(ring, &out);
+    for (size_t k = before; k < out.size(); ++k) {
+      if (out[k].kind != kDist) continue;
+      if (t >= 400 && t < 2000) ++calm;            // 4 s of calm flight after the first second
+      if (t >= 2000 && t < 2040) ++step_window;    // the step's first 0.1 s
+      if (t >= 3000 && t < 3002) ++impact;
+    }
+    v.advance();
+  }
+  // Measured 137 (34 Hz: noise / E_max ~ 0.05-0.1 here); alpha = 0.3 would give 480.
+  EXPECT_LE(calm, 200u) << "calm flight: <= 50 Hz (1/8 of f_m) of disturbance samples";
+  // The step's first tick moves vel N by dt * 3 = 7.5 mm/s beyond the prediction and it grows
+  // every tick: alpha reaches 1 (f_m) within ticks; two samples log the new force (the first
+  // carries the stale mean), after which the replayer predicts it and the rate falls again.
+  EXPECT_GE(step_window, 2u) << "a step disturbance must raise the rate towards f_m at once";
+  // An impact beyond E_max (vel D off by dt * 60 = 0.15 m/s > 0.1 in one tick): alpha = 1, every
+  // tick is logged until a sample carries it (the first one holds the stale mean, the second the
+  // impact itself); measured 5 samples in the 3 m/s^2 step's first 0.1 s.
+  EXPECT_EQ(impact, 2u) << "beyond E_max: every tick (f_m) while unexplained";
+  EXPECT_EQ(logger.diagnostics().alpha_max, 1.0f);
 }
 
 TEST(AdaptiveLogger, RawSensorsFollowTheConfiguredRecord) {
