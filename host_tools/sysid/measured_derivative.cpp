@@ -14,6 +14,12 @@ constexpr double kMinQuadHeight_m = 1.0;
 // Below walking pace the plant's tyres (regularised slip at standstill) turn the rover in ways
 // no speed-proportional model describes; the model's domain is a moving rover.
 constexpr float kMinRoverSpeed_mps = 0.5f;
+// Static accelerometer calibration: at least this long standing still before the first arming.
+constexpr double kMinStaticDuration_s = 0.5;
+// "Still": the GPS-aided estimate's noise on a standing vehicle is a few cm/s, its gyro reads
+// bias and noise only.
+constexpr double kMaxStaticSpeed_mps = 0.3;
+constexpr double kMaxStaticRate_radps = 0.05;
 
 std::vector<double> column(const std::vector<StateArray>& x, int i) {
   std::vector<double> c(x.size());
@@ -34,10 +40,38 @@ std::vector<double> unwrap(const std::vector<double>& a) {
 
 }  // namespace
 
+std::array<double, 3> static_accel_bias(const ProfileTrace& t, size_t* samples) {
+  // The ticks before the first arming, while the estimate says the vehicle stands still.
+  double sum[3] = {0.0, 0.0, 0.0};
+  size_t count = 0;
+  for (const ProfileSample& s : t.samples) {
+    if (s.armed) break;
+    const double speed2 = static_cast<double>(s.est.vel_ned_mps[0]) * s.est.vel_ned_mps[0] +
+                          static_cast<double>(s.est.vel_ned_mps[1]) * s.est.vel_ned_mps[1] +
+                          static_cast<double>(s.est.vel_ned_mps[2]) * s.est.vel_ned_mps[2];
+    const double rate2 = static_cast<double>(s.gyro_radps[0]) * s.gyro_radps[0] +
+                         static_cast<double>(s.gyro_radps[1]) * s.gyro_radps[1] +
+                         static_cast<double>(s.gyro_radps[2]) * s.gyro_radps[2];
+    if (speed2 > kMaxStaticSpeed_mps * kMaxStaticSpeed_mps || rate2 > kMaxStaticRate_radps * kMaxStaticRate_radps) continue;
+    for (int i = 0; i < 3; ++i) sum[i] += s.accel_mps2[i];
+    ++count;
+  }
+  if (samples != nullptr) *samples = count;
+  const double min_ticks = kMinStaticDuration_s / t.dt_s();
+  if (static_cast<double>(count) < min_ticks) return {0.0, 0.0, 0.0};
+  const double c = static_cast<double>(count);
+  // Level and still: the specific force is (0, 0, −g); the rest is bias. A rover's vertical
+  // axis is not used by its model.
+  const bool quad = t.vehicle == rvp::proto::VEHICLE_QUAD;
+  return {sum[0] / c, sum[1] / c, quad ? sum[2] / c + kGravity : 0.0};
+}
+
 int default_filter_width(rvp::proto::VehicleType v) { return v == rvp::proto::VEHICLE_QUAD ? 11 : 3; }
 
-std::array<double, 3> imu_accel_ned(const ProfileSample& s, rvp::proto::VehicleType v) {
-  const double fx = s.accel_mps2[0], fy = s.accel_mps2[1], fz = s.accel_mps2[2];
+std::array<double, 3> imu_accel_ned(const ProfileSample& s, rvp::proto::VehicleType v,
+                                    const std::array<double, 3>& bias_body) {
+  const double fx = s.accel_mps2[0] - bias_body[0], fy = s.accel_mps2[1] - bias_body[1],
+               fz = s.accel_mps2[2] - bias_body[2];
   const double cy = std::cos(s.est.euler_rad[2]), sy = std::sin(s.est.euler_rad[2]);
   if (v == rvp::proto::VEHICLE_ROVER) return {cy * fx - sy * fy, sy * fx + cy * fy, 0.0};
   const double cr = std::cos(s.est.euler_rad[0]), sr = std::sin(s.est.euler_rad[0]);
@@ -73,8 +107,11 @@ MeasuredDerivative measure_derivative(const ProfileTrace& t) {
       r[static_cast<size_t>(6 + i)] = s.est.euler_rad[i];
       r[static_cast<size_t>(9 + i)] = s.gyro_radps[i];
     }
-    const std::array<double, 3> a = imu_accel_ned(s, t.vehicle);
-    for (int i = 0; i < 3; ++i) r[static_cast<size_t>(3 + i)] = a[static_cast<size_t>(i)];
+  }
+  m.accel_bias_body = static_accel_bias(t, &m.bias_samples);
+  for (size_t k = 0; k < n; ++k) {
+    const std::array<double, 3> a = imu_accel_ned(t.samples[k], t.vehicle, m.accel_bias_body);
+    for (int i = 0; i < 3; ++i) raw[k][static_cast<size_t>(3 + i)] = a[static_cast<size_t>(i)];
   }
   const std::vector<double> yaw = unwrap(column(raw, 8));  // before smoothing across ±π
   for (size_t k = 0; k < n; ++k) raw[k][8] = yaw[k];

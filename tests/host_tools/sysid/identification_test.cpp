@@ -4,6 +4,8 @@
 //
 // Plant constants (QuadPlantParams) are read here ONLY to check the identified coefficients;
 // sysid itself gets nothing but the profile traces.
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -94,52 +96,80 @@ TEST(QuadSysid, ThrustAndDragMatchThePlantsEquivalents) {
   EXPECT_LT(c.motor_lag_s, 1.5 * p.motor_tau_down_s);
 }
 
-// DISABLED: fails at HEAD (issue 4 open): east-axis correlation 0.68 < 0.8 (north 0.96). The
-// residual minus the wind force tracks the vehicle's own ground velocity: a drag-model error at
-// speed. Threshold unchanged; re-enable with the fix.
-TEST(QuadSysid, DISABLED_WindResidualTracksTheInjectedWindForce) {
-  const std::string dir = test::profile_dir("profile_quad_wind", 3, kQuadFlight_s);
-  const ProfileTrace t = read_profile_trace(dir);
-  const TraceEvaluation ev = evaluate_trace(quad().model, t);
-  const std::vector<test::TruthRow> truth = test::read_truth(dir);
-  ASSERT_EQ(truth.size(), t.samples.size());
-  // The plant's aerodynamic force per kg depends on the airspeed v − w; the wind's share is
-  // F(v − w) − F(v) (rotor drag on the mean rotor speed + body drag), in NED.
-  const rvp::fieldsim::QuadPlantParams p;
-  const auto frac = [&](double u) { return (1 - p.thrust_expo) * u + p.thrust_expo * u * u; };
-  auto aero_ned = [&](const test::TruthRow& r, double an, double ae, double ad, double rotor_sum) {
-    const double cr = std::cos(r.euler[0]), sr = std::sin(r.euler[0]), cp = std::cos(r.euler[1]),
-                 sp = std::sin(r.euler[1]), cy = std::cos(r.euler[2]), sy = std::sin(r.euler[2]);
-    const double m[3][3] = {{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
-                            {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
-                            {-sp, cp * sr, cp * cr}};
-    const double air[3] = {an, ae, ad};
-    double b[3];
-    for (int i = 0; i < 3; ++i) b[i] = m[0][i] * air[0] + m[1][i] * air[1] + m[2][i] * air[2];
-    const double speed = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-    const double q = 0.5 * p.air_density_kgm3 * speed;
-    const double f[3] = {-p.rotor_drag_coeff * rotor_sum * b[0] - q * p.cda_xy_m2 * b[0],
-                         -p.rotor_drag_coeff * rotor_sum * b[1] - q * p.cda_xy_m2 * b[1], -q * p.cda_z_m2 * b[2]};
-    std::array<double, 3> out{};
-    for (int i = 0; i < 3; ++i) out[static_cast<size_t>(i)] = (m[i][0] * f[0] + m[i][1] * f[1] + m[i][2] * f[2]) / p.mass_kg;
-    return out;
-  };
-  for (int axis : {0, 1}) {
-    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, n = 0;
+// The wind flights are held out (never fitted). The residual is the measured acceleration (IMU,
+// static bias removed: measured_derivative.hpp) minus the model's; at HEAD before that bias
+// removal, east correlated 0.68 only: the turn-on accelerometer bias of seed 3 (0.17 m/s² body x)
+// rotated from north into east when the quad turned east at the first waypoint.
+TEST(QuadSysid, WindResidualTracksTheInjectedWindForce) {
+  for (const uint64_t seed : {3u, 103u}) {
+    const std::string dir = test::profile_dir("profile_quad_wind", seed, kQuadFlight_s);
+    const ProfileTrace t = read_profile_trace(dir);
+    const TraceEvaluation ev = evaluate_trace(quad().model, t);
+    const std::vector<test::TruthRow> truth = test::read_truth(dir);
+    ASSERT_EQ(truth.size(), t.samples.size());
+    // The plant's aerodynamic force per kg depends on the airspeed v − w; the wind's share is
+    // F(v − w) − F(v) (rotor drag on the rotor-speed sum + body drag), in NED. The rotor-speed
+    // ratios are the plant's (quad_plant.cpp): target √τ_p(u)·V/V_ref (the battery's loaded
+    // voltage), followed with the spin-up / spin-down time constants; at truth row k the rotors
+    // have absorbed the commands up to tick k − 1 (a constant target over a tick makes the
+    // plant's two substeps one exponential step of dt).
+    const rvp::fieldsim::QuadPlantParams p;
+    const auto frac = [&](double u) {
+      const double c = std::clamp(u, 0.0, 1.0);
+      return (1 - p.thrust_expo) * c + p.thrust_expo * c * c;
+    };
+    const double dt = t.dt_s();
+    const double gain_up = 1.0 - std::exp(-dt / p.motor_tau_up_s);
+    const double gain_down = 1.0 - std::exp(-dt / p.motor_tau_down_s);
+    auto aero_ned = [&](const test::TruthRow& r, double an, double ae, double ad, double rotor_sum) {
+      const double cr = std::cos(r.euler[0]), sr = std::sin(r.euler[0]), cp = std::cos(r.euler[1]),
+                   sp = std::sin(r.euler[1]), cy = std::cos(r.euler[2]), sy = std::sin(r.euler[2]);
+      const double m[3][3] = {{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
+                              {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
+                              {-sp, cp * sr, cp * cr}};
+      const double air[3] = {an, ae, ad};
+      double b[3];
+      for (int i = 0; i < 3; ++i) b[i] = m[0][i] * air[0] + m[1][i] * air[1] + m[2][i] * air[2];
+      const double speed = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+      const double q = 0.5 * p.air_density_kgm3 * speed;
+      const double f[3] = {-p.rotor_drag_coeff * rotor_sum * b[0] - q * p.cda_xy_m2 * b[0],
+                           -p.rotor_drag_coeff * rotor_sum * b[1] - q * p.cda_xy_m2 * b[1], -q * p.cda_z_m2 * b[2]};
+      std::array<double, 3> out{};
+      for (int i = 0; i < 3; ++i) out[static_cast<size_t>(i)] = (m[i][0] * f[0] + m[i][1] * f[1] + m[i][2] * f[2]) / p.mass_kg;
+      return out;
+    };
+    std::vector<std::array<double, 2>> wind_force(truth.size());
+    double ratio[4] = {0.0, 0.0, 0.0, 0.0};
     for (size_t k = 0; k < truth.size(); ++k) {
-      if (!ev.measured.valid[k]) continue;
       const test::TruthRow& r = truth[k];
-      double rotor_sum = 0.0;
-      for (double u : r.motor) rotor_sum += std::sqrt(frac(u));
+      const double v_ratio = r.battery_v / p.battery_ref_v;
+      if (k > 0) {
+        for (size_t i = 0; i < 4; ++i) {
+          const double target = std::sqrt(frac(truth[k - 1].motor[i])) * truth[k - 1].battery_v / p.battery_ref_v;
+          ratio[i] += (target - ratio[i]) * (target > ratio[i] ? gain_up : gain_down);
+        }
+      } else {
+        for (size_t i = 0; i < 4; ++i) ratio[i] = std::sqrt(frac(r.motor[i])) * v_ratio;
+      }
+      const double rotor_sum = ratio[0] + ratio[1] + ratio[2] + ratio[3];
       const auto with = aero_ned(r, r.vel_ned[0] - r.wind_ned[0], r.vel_ned[1] - r.wind_ned[1], r.vel_ned[2] - r.wind_ned[2], rotor_sum);
       const auto without = aero_ned(r, r.vel_ned[0], r.vel_ned[1], r.vel_ned[2], rotor_sum);
-      const double x = with[static_cast<size_t>(axis)] - without[static_cast<size_t>(axis)];
-      const double y = ev.measured.d[k][static_cast<size_t>(3 + axis)] - ev.model[k][static_cast<size_t>(3 + axis)];
-      sx += x; sy += y; sxx += x * x; syy += y * y; sxy += x * y; n += 1;
+      wind_force[k] = {with[0] - without[0], with[1] - without[1]};
     }
-    const double corr = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
-    std::printf("wind force vs residual, axis %s: correlation %.3f over %.0f samples\n", axis == 0 ? "N" : "E", corr, n);
-    EXPECT_GE(corr, 0.8) << (axis == 0 ? "north" : "east");
+    for (size_t axis : {0u, 1u}) {
+      double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, n = 0;
+      for (size_t k = 0; k < truth.size(); ++k) {
+        if (!ev.measured.valid[k]) continue;
+        const double x = wind_force[k][axis];
+        const double y = ev.measured.d[k][3 + axis] - ev.model[k][3 + axis];
+        sx += x; sy += y; sxx += x * x; syy += y * y; sxy += x * y; n += 1;
+      }
+      const double corr = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+      std::printf("seed %llu: wind force vs residual, axis %s: correlation %.3f over %.0f samples (accel bias removed %.3f %.3f %.3f)\n",
+                  static_cast<unsigned long long>(seed), axis == 0 ? "N" : "E", corr, n, ev.measured.accel_bias_body[0],
+                  ev.measured.accel_bias_body[1], ev.measured.accel_bias_body[2]);
+      EXPECT_GE(corr, 0.8) << (axis == 0 ? "north" : "east") << ", seed " << seed;
+    }
   }
 }
 
@@ -169,6 +199,46 @@ TEST(RoverSysid, SteeringGainMatchesTheBicycleGeometry) {
   EXPECT_NEAR(ratio, equiv, 0.15 * equiv);
   EXPECT_GT(understeer, 0.0);
   EXPECT_GE(c.lateral_damping_per_s, 0.0f);
+}
+
+// Static accelerometer calibration (measured_derivative.hpp) on a synthetic trace: a vehicle
+// standing level before arming reads (0, 0, −g) + bias; fewer than 0.5 s of still ticks, or a
+// vehicle moving while disarmed, gives no correction.
+TEST(Sysid, StaticAccelBiasIsTheLevelGroundReadingMinusGravity) {
+  ProfileTrace t;
+  t.vehicle = rvp::proto::VEHICLE_QUAD;
+  t.rate_hz = 400;
+  const double bias[3] = {0.12, -0.07, 0.05};
+  for (int k = 0; k < 600; ++k) {
+    ProfileSample s;
+    s.t_us = static_cast<uint64_t>(k) * 2500u;
+    s.armed = k >= 400;
+    const double noise = 0.04 * ((k % 7) - 3) / 3.0;  // zero-mean over each 7 ticks
+    s.accel_mps2[0] = static_cast<float>(bias[0] + noise);
+    s.accel_mps2[1] = static_cast<float>(bias[1] - noise);
+    s.accel_mps2[2] = static_cast<float>(-9.80665 + bias[2] + noise);
+    if (s.armed) s.accel_mps2[0] = 3.0f;  // armed ticks never enter the calibration
+    t.samples.push_back(s);
+  }
+  size_t n = 0;
+  std::array<double, 3> b = static_accel_bias(t, &n);
+  EXPECT_EQ(n, 400u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 2e-3) << i;
+  const MeasuredDerivative m = measure_derivative(t);
+  EXPECT_NEAR(m.accel_bias_body[0], bias[0], 2e-3);
+  // The rover's vertical axis is not calibrated.
+  t.vehicle = rvp::proto::VEHICLE_ROVER;
+  t.rate_hz = 50;
+  EXPECT_EQ(static_accel_bias(t)[2], 0.0);
+  EXPECT_NEAR(static_accel_bias(t)[1], bias[1], 2e-3);
+  // A moving vehicle is not standing still: 150 still ticks at 400 Hz are < 0.5 s.
+  t.vehicle = rvp::proto::VEHICLE_QUAD;
+  t.rate_hz = 400;
+  for (int k = 150; k < 400; ++k) t.samples[static_cast<size_t>(k)].est.vel_ned_mps[0] = 1.0f;
+  b = static_accel_bias(t, &n);
+  EXPECT_EQ(n, 150u);
+  EXPECT_EQ(b[0], 0.0);
+  EXPECT_EQ(b[1], 0.0);
 }
 
 TEST(Sysid, IdentificationIsDeterministic) {
