@@ -1,8 +1,10 @@
 #!/bin/sh
 # End-to-end check of the CLI path of issue 4 on a small rover profile set (rover flights are 50 Hz,
 # so this stays a few seconds): `rvplayer fly --profile-trace` -> `rvplayer sysid` (twice: the
-# model bytes must be identical) -> `rvplayer profile` on the written model (binary and text form)
-# -> a corrupt profile must fail with exit status 1 and name the file.
+# model bytes must be identical; the held-out linear-acceleration R2 in its report must meet the
+# issue's 0.95) -> `rvplayer profile` on the written model (binary and text form give the same
+# metrics) -> a corrupt profile and a too-short profile must each fail with exit status 1, a
+# clear message, and no model written. Registered in ctest as host_tools_sysid_cli.
 # usage: cli_sysid_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
 set -eu
 RVP=$1
@@ -28,11 +30,21 @@ ls "$WORK/a/"rover.model.residuals_*.svg >/dev/null 2>&1 || fail "sysid wrote no
 cmp -s "$WORK/a/rover.model" "$WORK/b/rover.model" || fail "sysid is not deterministic (binary model differs)"
 cmp -s "$WORK/a/rover.model.txt" "$WORK/b/rover.model.txt" || fail "sysid is not deterministic (text model differs)"
 grep -q "steer_yaw_accel_radps2" "$WORK/a/rover.model.txt" || fail "text model lacks the rover coefficients"
+# A good model: the held-out derivative R2 of the linear accelerations (report rows "vel_n",
+# "vel_e", column deriv_R2) at least 0.95.
+for state in vel_n vel_e; do
+  r2=$(awk -v s="$state" '$1 == s { print $2; exit }' "$WORK/a/rover.model.report.txt")
+  [ -n "$r2" ] || fail "report has no $state row"
+  awk -v r="$r2" 'BEGIN { exit !(r >= 0.95) }' || fail "held-out $state R2 $r2 < 0.95"
+done
 
 "$RVP" profile --model "$WORK/a/rover.model" "$WORK/turns101" > "$WORK/profile_bin.txt" || fail "profile (binary model) exited $?"
 "$RVP" profile --model "$WORK/a/rover.model.txt" "$WORK/turns101" > "$WORK/profile_txt.txt" || fail "profile (text model) exited $?"
 grep -q "rate_r" "$WORK/profile_bin.txt" || fail "profile report lacks the yaw-rate row"
-cmp -s "$WORK/profile_bin.txt" "$WORK/profile_txt.txt" || fail "binary and text model give different profile reports"
+# Same metrics from either form (the "wrote <plot>" lines name the model file, so they differ).
+grep -v '^wrote ' "$WORK/profile_bin.txt" > "$WORK/profile_bin.metrics"
+grep -v '^wrote ' "$WORK/profile_txt.txt" > "$WORK/profile_txt.metrics"
+cmp -s "$WORK/profile_bin.metrics" "$WORK/profile_txt.metrics" || fail "binary and text model give different profile reports"
 
 # A corrupt profile: a number replaced by garbage in the middle of the file.
 mkdir -p "$WORK/corrupt"
@@ -44,4 +56,14 @@ set -e
 [ "$rc" -eq 1 ] || fail "corrupt profile: exit status $rc, expected 1"
 grep -q "corrupt/profile.csv" "$WORK/corrupt.err" || fail "corrupt profile: error does not name the file: $(cat "$WORK/corrupt.err")"
 [ ! -e "$WORK/c/rover.model" ] || fail "corrupt profile: a model was written"
+# A too-short profile: the header lines and the first 100 ticks (2 s, disarmed) of a good one.
+mkdir -p "$WORK/short"
+head -n 102 "$WORK/steps1/profile.csv" > "$WORK/short/profile.csv"
+set +e
+"$RVP" sysid --vehicle rover "$WORK/short" --out "$WORK/s/rover.model" --quiet 2> "$WORK/short.err" >/dev/null
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "too-short profile: exit status $rc, expected 1"
+grep -q "profile too short" "$WORK/short.err" || fail "too-short profile: unclear error: $(cat "$WORK/short.err")"
+[ ! -e "$WORK/s/rover.model" ] || fail "too-short profile: a model was written"
 echo "cli_sysid_test: ok"
