@@ -173,9 +173,16 @@ TEST(QuadSysid, WindResidualTracksTheInjectedWindForce) {
   }
 }
 
-// DISABLED: fails at HEAD (issue 4 open): rover yaw-acceleration R2 0.895 < 0.95 on held-out
-// drives (other axes pass); estimated yaw-rate bias and GPS speed error dominate. Threshold
-// unchanged; re-enable with the fix.
+// DISABLED: fails (issue 4 open): held-out rover yaw-acceleration R2 0.934 < 0.95 (turns s101
+// 0.952, steps s102 0.892; vel_n 0.984, vel_e 0.977 pass). Threshold unchanged. Measured by
+// swapping truth signals into these traces (diagnosis only, truth never reaches sysid):
+//   - the gyro-derived measurement is not the problem (truth yaw rate as the gyro: 0.938);
+//   - the estimator's forward speed is (error sd 0.035 m/s): the yaw damping c_r·r/v̄ makes ṙ
+//     sensitive to it (~4 rad/s² per m/s in a turn at 2 m/s); truth velocity in the state 0.964;
+//   - the single-state yaw model (no lateral-slip state: the estimated v_l is dominated by the
+//     heading error) misses the slip transient at the steps drive's one 3 m/s right-angle turn,
+//     half of that drive's residual; even with all states true the model reaches 0.978.
+// Up from 0.895 by fitting forward driving only (identification.cpp fit_rover).
 TEST(RoverSysid, DISABLED_HeldOutAccelerationsExplainedPerAxis) {
   const StateStats& s = rover().held_out_stats;
   std::printf("%s", format_report(rover().model, s, "held-out").c_str());
