@@ -182,7 +182,11 @@ TEST(QuadSysid, WindResidualTracksTheInjectedWindForce) {
 //   - the single-state yaw model (no lateral-slip state: the estimated v_l is dominated by the
 //     heading error) misses the slip transient at the steps drive's one 3 m/s right-angle turn,
 //     half of that drive's residual; even with all states true the model reaches 0.978.
-// Up from 0.895 by fitting forward driving only (identification.cpp fit_rover).
+// Up from 0.895 by fitting forward driving only (identification.cpp fit_rover). Not closable by
+// identification alone: this model's coefficients least-squares fitted on the held-out drives
+// themselves (an oracle) reach 0.949 on these two, 0.945 on six held-out drives; one more static
+// yaw term (−r, δ·v, r/v̄², δ/v̄, v_l/v̄, a constant) adds < 0.002; a second steering lag plus a
+// speed-scaled steering term reaches 0.956-0.960 (oracle) with negative, unphysical gains.
 TEST(RoverSysid, DISABLED_HeldOutAccelerationsExplainedPerAxis) {
   const StateStats& s = rover().held_out_stats;
   std::printf("%s", format_report(rover().model, s, "held-out").c_str());
