@@ -86,7 +86,7 @@ int replay_accuracy(const BenchArgs& b) {
   struct Row {
     std::string vehicle, mission;
     double wind;
-    TraceError vanilla, baseline, floor;
+    TraceError vanilla, baseline, baseline_corr, floor;
     bool ok = false;
   };
   std::vector<Row> rows;
@@ -112,6 +112,11 @@ int replay_accuracy(const BenchArgs& b) {
       const rvp::replay::ReplayOutcome o = rvp::replay::replay(f.input, vanilla);
       r.vanilla = error_vs_truth(o, f);
       r.baseline = error_vs_truth(rvp::replay::replay(f.input, baseline), f);
+      // The baseline is a what-if (no disturbance): with recorded-state sync every record pulls
+      // it back onto the true path, hiding what the missing disturbance does between records.
+      ReplayPolicy baseline_corr = baseline;
+      baseline_corr.sync_source = rvp::replay::SyncSource::kCorrection;
+      r.baseline_corr = error_vs_truth(rvp::replay::replay(f.input, baseline_corr), f);
       // The log's own error: its state records (the vehicle's estimate) against the truth.
       r.floor = rvp::replay::trace_error(f.truth, f.input.states, o.trace.empty() ? 0 : 1000000,
                                          o.trace.empty() ? 0 : o.trace.back().t_us);
@@ -126,15 +131,19 @@ int replay_accuracy(const BenchArgs& b) {
   std::printf("replay accuracy vs field-simulator ground truth (from arming to the end; pos m, att deg; %s)\n",
               b.sync_every > 0 ? ("state sync every " + std::to_string(b.sync_every) + " state record(s)").c_str()
                                : "no state sync");
-  std::printf("vehicle mission  wind |  vanilla: mean_pos max_pos mean_att max_att |  no-disturbance baseline: same |"
-              " pos x | log floor (state records vs truth): mean_pos mean_att\n");
+  std::printf("vehicle mission  wind |  vanilla: mean_pos max_pos mean_att max_att |  no-disturbance baseline"
+              " (recorded-state sync): same | pos x | baseline (correction sync): same | pos x |"
+              " log floor (state records vs truth): mean_pos mean_att\n");
   bool goal = true;
   for (const Row& r : rows) {
     std::printf("%-7s %-8s %4.0f |", r.vehicle.c_str(), r.mission.c_str(), r.wind);
     print_error("", r.vanilla);
     print_error("", r.baseline);
     const double ratio = r.vanilla.mean_pos_m > 0 ? r.baseline.mean_pos_m / r.vanilla.mean_pos_m : 0.0;
-    std::printf(" %5.1f | %6.3f %6.2f\n", ratio, r.floor.mean_pos_m, r.floor.mean_att_deg);
+    std::printf(" %5.1f |", ratio);
+    print_error("", r.baseline_corr);
+    const double ratio_c = r.vanilla.mean_pos_m > 0 ? r.baseline_corr.mean_pos_m / r.vanilla.mean_pos_m : 0.0;
+    std::printf(" %5.1f | %6.3f %6.2f\n", ratio_c, r.floor.mean_pos_m, r.floor.mean_att_deg);
     goal = goal && r.vanilla.mean_pos_m <= 0.5 && r.vanilla.mean_att_deg <= 4.0;
   }
   std::printf("goal (every row mean pos <= 0.5 m, mean att <= 4 deg): %s\n", goal ? "MET" : "NOT MET");
@@ -151,9 +160,11 @@ int replay_fidelity(const BenchArgs& b) {
   sc.mutable_environment()->set_wind_speed_mps(4.0);
   sc.mutable_environment()->set_wind_dir_deg(135.0);  // SE breeze, as the paper's field day
   sc.mutable_environment()->mutable_turbulence()->set_intensity_mps(0.5);
-  const char* names[3] = {"WP_YAW_BEHAVIOR", "WPNAV_SPEED", "FS_THR_VALUE"};
-  const double values[3] = {0.0, 800.0, 950.0};
-  const double times[3] = {12.0, 20.0, 28.0};
+  // Three updates that each shape the flight (a WPNAV_SPEED raise would not: 30 m legs at
+  // WPNAV_ACCEL 100 cm/s/s never reach 5 m/s).
+  const char* names[3] = {"WP_YAW_BEHAVIOR", "WPNAV_ACCEL", "LAND_SPEED"};
+  const double values[3] = {0.0, 250.0, 30.0};
+  const double times[3] = {12.0, 10.0, 20.0};
   for (int i = 0; i < 3; ++i) {
     rvp::proto::Event* e = sc.add_event();
     e->set_t_s(times[i]);
@@ -181,6 +192,9 @@ int replay_fidelity(const BenchArgs& b) {
   std::vector<std::vector<rvp::replay::StateSample>> refly(8);
   std::vector<ReplayPolicy> policies(8);
   for (int mask = 0; mask < 8; ++mask) {
+    // A what-if leaves the recorded path: synchronise by the vanilla replay's corrections, not
+    // by the recorded states (ReplayPolicy SyncSource).
+    policies[static_cast<size_t>(mask)].sync_source = rvp::replay::SyncSource::kCorrection;
     for (int i = 0; i < 3; ++i) {
       if ((mask >> i) & 1) policies[static_cast<size_t>(mask)].disabled_events.insert(replay_index[i]);
     }
@@ -201,7 +215,7 @@ int replay_fidelity(const BenchArgs& b) {
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
-  std::printf("what-if fidelity (paper Fig. 11): square mission, updates A=WP_YAW_BEHAVIOR B=WPNAV_SPEED C=FS_THR_VALUE\n");
+  std::printf("what-if fidelity (paper Fig. 11): square mission, updates A=WP_YAW_BEHAVIOR 0 @12 s, B=WPNAV_ACCEL 250 @10 s, C=LAND_SPEED 30 @20 s\n");
   std::printf("disabled | replay vs re-flight: mean_pos max_pos mean_att max_att | re-flight vs no update disabled: same\n");
   for (int mask = 0; mask < 8; ++mask) {
     Row& r = rows[static_cast<size_t>(mask)];

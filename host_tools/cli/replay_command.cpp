@@ -16,6 +16,7 @@ void replay_help(std::ostream& out) {
   out << "usage: rvplayer replay LOG --model FILE --out DIR [--scenario FILE] [--accident FILE]\n"
          "                     [--disable-event N]... [--no-disturbance] [--sensor NAME=SRC,...]\n"
          "                     [--set-threshold NAME=VALUE]... [--sync-every K | --no-sync]\n"
+         "                     [--sync-source recorded|correction]\n"
          "                     [--variant NAME] [--extra S] [--list-events]\n\n"
          "Replays the mission of the on-board log LOG (onboard.rvlog of `rvplayer fly --model`) with the\n"
          "reference autopilot in the loop and the identified model as the vehicle (paper Algorithm 1):\n"
@@ -41,6 +42,9 @@ void replay_help(std::ostream& out) {
          "                          replay (recorded sets of N are ignored); repeatable\n"
          "  --sync-every K          synchronise the state at every K-th state record (default 1)\n"
          "  --no-sync               no state synchronisation\n"
+         "  --sync-source S         what a sync writes: recorded (the state record; default) or\n"
+         "                          correction (the correction the vanilla replay needed there:\n"
+         "                          for what-ifs that leave the recorded path)\n"
          "  --variant NAME          controller-code variant: no_crash_check, crash_check_angle_only\n"
          "  --extra S               keep replaying S seconds past the end of the log\n"
          "  --list-events           print the replay events with their numbers and exit\n\n"
@@ -82,6 +86,13 @@ int replay_run(const std::vector<std::string>& args) {
     } else if (a == "--set-threshold") policy.thresholds.insert(parse_threshold(value()));
     else if (a == "--sync-every") policy.sync_every = std::max(1, parse_int(a, value()));
     else if (a == "--no-sync") policy.state_sync = false;
+    else if (a == "--sync-source") {
+      try {
+        policy.sync_source = rvp::replay::parse_sync_source(value());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError{std::string("--sync-source: ") + e.what()};
+      }
+    }
     else if (a == "--variant") policy.controller_variant = value();
     else if (a == "--extra") options.extra_s = parse_double(a, value());
     else if (a == "--list-events") list = true;

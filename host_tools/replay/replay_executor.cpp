@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <map>
 #include <thread>
 
 namespace rvp::replay {
@@ -11,6 +12,17 @@ std::vector<ReplayOutcome> replay_all(const ReplayInput& input, const std::vecto
                                       const ReplayOptions& options, unsigned threads) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<size_t>(1, policies.size())));
+  // What-if replays synchronise by the vanilla replay's corrections: compute them once per sync
+  // interval here instead of once per replay.
+  std::map<int, std::vector<SyncCorrection>> corrections;
+  if (options.corrections == nullptr) {
+    for (const ReplayPolicy& p : policies) {
+      const bool by_correction = p.state_sync && p.sync_every >= 1 && p.sync_source == SyncSource::kCorrection;
+      if (by_correction && corrections.count(p.sync_every) == 0) {
+        corrections[p.sync_every] = vanilla_corrections(input, p.sync_every, options);
+      }
+    }
+  }
   std::vector<ReplayOutcome> out(policies.size());
   std::vector<std::exception_ptr> errors(policies.size());
   std::atomic<size_t> next{0};
@@ -19,7 +31,14 @@ std::vector<ReplayOutcome> replay_all(const ReplayInput& input, const std::vecto
       const size_t i = next.fetch_add(1, std::memory_order_relaxed);
       if (i >= policies.size()) return;
       try {
-        out[i] = replay(input, policies[i], options);
+        const auto c = corrections.find(policies[i].sync_every);
+        if (c == corrections.end()) {
+          out[i] = replay(input, policies[i], options);
+        } else {
+          ReplayOptions with = options;
+          with.corrections = &c->second;
+          out[i] = replay(input, policies[i], with);
+        }
       } catch (...) {
         errors[i] = std::current_exception();
       }

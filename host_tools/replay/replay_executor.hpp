@@ -1,6 +1,6 @@
 // ReplayExecutor: runs many replays of one input in parallel on a std::thread pool. Each worker
 // takes the next policy index from an atomic counter and writes outcome[index]; replays share
-// only the read-only input, so the outcomes (and their digests) are the same for any thread
+// only the read-only input (and the vanilla corrections, computed first), so the outcomes (and their digests) are the same for any thread
 // count and any completion order. Host only.
 #pragma once
 #include <vector>

@@ -21,6 +21,17 @@ struct ReplaySample {
   bool synced = false;               // state synchronised from a record at this tick
 };
 
+// What one state synchronisation of a replay changed: record minus the vehicle just before it
+// (Euler angles wrapped to (-pi, pi]). A what-if replay re-applies the vanilla replay's
+// corrections (ReplayPolicy SyncSource::kCorrection).
+struct SyncCorrection {
+  uint64_t record_index = 0;  // into ReplayInput::states
+  float pos_ned_m[3] = {0.0f, 0.0f, 0.0f};
+  float vel_ned_mps[3] = {0.0f, 0.0f, 0.0f};
+  float euler_rad[3] = {0.0f, 0.0f, 0.0f};
+  float rates_body_radps[3] = {0.0f, 0.0f, 0.0f};
+};
+
 struct AppliedEvent {
   uint64_t t_us = 0;
   int index = -1;        // into ReplayInput::events; -1 for an injected event
@@ -42,6 +53,7 @@ struct ReplayOutcome {
   // just before each state record's synchronisation against the record.
   TraceError pre_accident;
   bool normal_matched = false;  // pre_accident within ReplayOptions' tolerances
+  std::vector<SyncCorrection> corrections;  // every synchronisation, in record order
   uint64_t ticks = 0;
   double replayed_s = 0.0;
   uint64_t digest = 0;  // FNV-1a 64 over every tick's state and command bits

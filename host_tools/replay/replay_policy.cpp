@@ -27,7 +27,22 @@ bool ReplayPolicy::operator==(const ReplayPolicy& o) const {
   }
   return disabled_events == o.disabled_events && disturbances == o.disturbances &&
          thresholds == o.thresholds && sensors == o.sensors && state_sync == o.state_sync &&
-         sync_every == o.sync_every && controller_variant == o.controller_variant;
+         sync_every == o.sync_every && sync_source == o.sync_source &&
+         controller_variant == o.controller_variant;
+}
+
+const char* sync_source_name(SyncSource s) {
+  switch (s) {
+    case SyncSource::kRecorded: return "recorded";
+    case SyncSource::kCorrection: return "correction";
+  }
+  return "?";
+}
+
+SyncSource parse_sync_source(const std::string& s) {
+  if (s == "recorded") return SyncSource::kRecorded;
+  if (s == "correction") return SyncSource::kCorrection;
+  throw std::invalid_argument("sync source '" + s + "' (known: recorded, correction)");
 }
 
 const char* sensor_source_name(SensorSource s) {
@@ -108,7 +123,10 @@ std::string to_string(const ReplayPolicy& p) {
     add(s + "}");
   }
   if (!p.state_sync) add("sync=off");
-  else if (p.sync_every != 1) add("sync-every=" + std::to_string(p.sync_every));
+  else {
+    if (p.sync_every != 1) add("sync-every=" + std::to_string(p.sync_every));
+    if (p.sync_source != SyncSource::kRecorded) add(std::string("sync=") + sync_source_name(p.sync_source));
+  }
   if (!p.controller_variant.empty()) add("variant=" + p.controller_variant);
   return out.empty() ? "vanilla" : out;
 }

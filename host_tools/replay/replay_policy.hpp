@@ -32,6 +32,21 @@ struct SensorSources {
   bool operator==(const SensorSources& o) const;
 };
 
+// What a state synchronisation writes into the replayed vehicle (paper Algorithm 1 lines 9-11).
+//   kRecorded    the state record itself (the default). Right for the vanilla replay. For a
+//                what-if whose history departs from the recording it drags the vehicle back
+//                onto the original flight every record: with a WP_YAW_BEHAVIOR update disabled
+//                it would get the recorded heading back twice a second.
+//   kCorrection  the correction the vanilla replay needed at the same record (record minus the
+//                vanilla vehicle just before the sync): it removes the model's accumulated
+//                error - what synchronisation is for - without imposing the recorded
+//                trajectory. While the what-if's history equals the recording it is the same
+//                as kRecorded. Records after the vanilla replay ended (its accident) correct
+//                nothing. Body rates are not corrected (VirtualVehicle::correct).
+//                Not yet the default for the root-cause search: its safety-check what-ifs
+//                (rover blocked check) were validated with kRecorded only.
+enum class SyncSource : uint8_t { kRecorded = 0, kCorrection = 1 };
+
 struct ReplayPolicy {
   std::set<int> disabled_events;              // indices into ReplayInput::events
   std::vector<ReplayEvent> injected_events;   // applied at their t_us (after recorded ones at equal t)
@@ -41,6 +56,7 @@ struct ReplayPolicy {
   SensorSources sensors;
   bool state_sync = true;
   int sync_every = 1;                         // K: synchronise at every K-th state record (>= 1)
+  SyncSource sync_source = SyncSource::kRecorded;
   std::string controller_variant;             // "" = reference code; see controller_variant.hpp
 
   bool operator==(const ReplayPolicy& o) const;
@@ -54,6 +70,9 @@ std::string to_string(const ReplayPolicy& p);
 uint64_t hash(const ReplayPolicy& p);
 
 const char* sensor_source_name(SensorSource s);
+const char* sync_source_name(SyncSource s);
+// "recorded" | "correction"; throws std::invalid_argument otherwise.
+SyncSource parse_sync_source(const std::string& s);
 // "synthesised" | "recorded" | "off"; throws std::invalid_argument otherwise.
 SensorSource parse_sensor_source(const std::string& s);
 // "gps=recorded,imu=off" into p.sensors; sensor names imu gps baro mag rangefinder.

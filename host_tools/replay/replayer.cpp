@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/math/basic.hpp"
 #include "host_tools/fieldsim/autopilot_port.hpp"
 #include "host_tools/fieldsim/planned_path.hpp"
 #include "host_tools/fieldsim/truth_state.hpp"
@@ -45,6 +46,19 @@ rvp::fieldsim::TruthState as_truth(const rvp::core::VehicleState& s, float groun
   return t;
 }
 
+SyncCorrection correction(size_t record_index, const rvp::core::VehicleState& rec,
+                          const rvp::core::VehicleState& before) {
+  SyncCorrection c;
+  c.record_index = record_index;
+  for (int i = 0; i < 3; ++i) {
+    c.pos_ned_m[i] = rec.pos_ned_m[i] - before.pos_ned_m[i];
+    c.vel_ned_mps[i] = rec.vel_ned_mps[i] - before.vel_ned_mps[i];
+    c.euler_rad[i] = rvp::math::wrap_pi(rec.euler_rad[i] - before.euler_rad[i]);
+    c.rates_body_radps[i] = rec.rates_body_radps[i] - before.rates_body_radps[i];
+  }
+  return c;
+}
+
 // One replay: owns every piece of mutable state (nothing is shared between replays).
 class ReplayRun {
  public:
@@ -60,7 +74,8 @@ class ReplayRun {
         ap_(rvp::fieldsim::make_autopilot_port(in.boot.vehicle)),
         path_(in.accident.planned_mission),
         detector_(in.accident.definition, path_, static_cast<double>(in.boot.loop_rate_hz)),
-        variant_(make_controller_variant(p.controller_variant)) {
+        variant_(make_controller_variant(p.controller_variant)),
+        by_correction_(p.sync_source == SyncSource::kCorrection) {
     schedule_events();
     held_raw_.frame.imu.accel_body_mps2[2] = -rvp::core::model::kGravityMps2;
     recorded_t_end_us_ = in.accident.recorded_happened.value_or(false)
@@ -76,8 +91,13 @@ class ReplayRun {
   void apply_events(uint64_t t_us);
   void apply(const Scheduled& s, uint64_t t_us);
   void sync_states(uint64_t t_us);
+  bool apply_correction(size_t record_index);
   rvp::core::SensorFrame sensors(uint64_t tick, uint64_t t_us);
   const DisturbanceSample& disturbance(uint64_t t_us);
+  bool recorded_resting(uint64_t t_us) const;
+  static constexpr uint64_t kRestRecordAge_us = 1000000;  // two records at the default 2 Hz
+  static constexpr float kRestHeight_m = 0.3f;   // estimate noise + gear compression
+  static constexpr float kRestSpeed_mps = 0.3f;
   bool check_accident(double t_s);
 
   const ReplayInput& in_;
@@ -92,6 +112,8 @@ class ReplayRun {
   rvp::fieldsim::PlannedPath path_;
   rvp::fieldsim::AccidentDetector detector_;
   std::unique_ptr<ControllerVariant> variant_;
+  bool by_correction_;
+  size_t next_correction_ = 0;
   std::vector<Scheduled> schedule_;
   size_t next_event_ = 0;
   size_t next_state_ = 0;
@@ -171,16 +193,49 @@ void ReplayRun::sync_states(uint64_t t_us) {
     const StateSample& rec = in_.states[next_state_++];
     if (rec.t_us <= recorded_t_end_us_ && state_count_ > 0) pre_acc_.add(vehicle_.state(), rec.state);
     if (p_.state_sync && state_count_ % static_cast<uint64_t>(p_.sync_every) == 0) {
-      vehicle_.sync(rec.state);
-      synced_now_ = true;
+      if (by_correction_) {
+        synced_now_ = apply_correction(next_state_ - 1) || synced_now_;
+      } else {
+        out_.corrections.push_back(correction(next_state_ - 1, rec.state, vehicle_.state()));
+        vehicle_.sync(rec.state);
+        synced_now_ = true;
+      }
     }
     ++state_count_;
   }
 }
 
+bool ReplayRun::apply_correction(size_t record_index) {
+  const std::vector<SyncCorrection>& c = *o_.corrections;
+  while (next_correction_ < c.size() && c[next_correction_].record_index < record_index) ++next_correction_;
+  if (next_correction_ >= c.size() || c[next_correction_].record_index != record_index) return false;
+  vehicle_.correct(c[next_correction_++]);
+  return true;
+}
+
+
+bool ReplayRun::recorded_resting(uint64_t t_us) const {
+  // A recent state record (sync_states ran this tick) says the recorded vehicle sat on the
+  // ground it started from, still. Without a recent record nothing is known: not resting.
+  if (next_state_ == 0) return false;
+  const StateSample& rec = in_.states[next_state_ - 1];
+  if (t_us > rec.t_us + kRestRecordAge_us) return false;
+  const rvp::core::VehicleState& s = rec.state;
+  const float height_m = vehicle_.ground_d_m() - s.pos_ned_m[2];
+  const float v2 = s.vel_ned_mps[0] * s.vel_ned_mps[0] + s.vel_ned_mps[1] * s.vel_ned_mps[1] +
+                   s.vel_ned_mps[2] * s.vel_ned_mps[2];
+  return height_m < kRestHeight_m && v2 < kRestSpeed_mps * kRestSpeed_mps;
+}
+
 const DisturbanceSample& ReplayRun::disturbance(uint64_t t_us) {
   while (next_dist_ < in_.disturbances.size() && in_.disturbances[next_dist_].t_us <= t_us) ++next_dist_;
   if (!p_.disturbances || next_dist_ == 0) return zero_dist_;
+  // On the ground the observer's d^ is mostly the ground's reaction (the model has no ground).
+  // The virtual vehicle models the ground itself, and a what-if vehicle still airborne when
+  // the recorded one had landed must not be lifted by that reaction.
+  if (in_.boot.vehicle == rvp::proto::VEHICLE_QUAD && !vehicle_.on_ground() && recorded_resting(t_us)) {
+    return zero_dist_;
+  }
   return in_.disturbances[next_dist_ - 1];
 }
 
@@ -305,8 +360,27 @@ ReplayOutcome ReplayRun::run() {
 ReplayOutcome replay(const ReplayInput& input, const ReplayPolicy& policy, const ReplayOptions& options) {
   if (input.boot.loop_rate_hz == 0) throw std::invalid_argument("replay input: loop rate 0");
   if (policy.sync_every < 1) throw std::invalid_argument("replay policy: sync_every must be >= 1");
+  const bool by_correction = policy.state_sync && policy.sync_source == SyncSource::kCorrection;
+  if (by_correction && options.corrections == nullptr) {
+    const std::vector<SyncCorrection> c = vanilla_corrections(input, policy.sync_every, options);
+    ReplayOptions with = options;
+    with.corrections = &c;
+    ReplayRun run(input, policy, with);
+    return run.run();
+  }
   ReplayRun run(input, policy, options);
   return run.run();
+}
+
+std::vector<SyncCorrection> vanilla_corrections(const ReplayInput& input, int sync_every,
+                                                const ReplayOptions& options) {
+  ReplayPolicy vanilla;
+  vanilla.sync_every = sync_every;
+  vanilla.sync_source = SyncSource::kRecorded;
+  ReplayOptions o = options;
+  o.corrections = nullptr;
+  o.trace_every = 1u << 30;  // only the corrections are wanted
+  return replay(input, vanilla, o).corrections;
 }
 
 }  // namespace rvp::replay

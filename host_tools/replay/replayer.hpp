@@ -5,7 +5,9 @@
 //   1. recorded events due at t (t_e <= t < t_e + one tick) applied, unless the policy disables
 //      them; injected events likewise; threshold overrides win over recorded sets;
 //   2. every state record due at t is counted; at every K-th (policy.sync_every, counting from
-//      the first record) the vehicle state is replaced by the record (state synchronisation);
+//      the first record) the vehicle is synchronised (policy.sync_source): replaced by the
+//      record (vanilla) or, for a what-if, corrected by the vanilla replay's correction at that
+//      record (see SyncSource);
 //   3. sensors read by the autopilot: synthesised from the vehicle state, or the recorded
 //      reading, or nothing (policy.sensors);
 //   4. the autopilot tick -> actuator command;
@@ -31,7 +33,15 @@ struct ReplayOptions {
   uint32_t trace_every = 1;      // keep every N-th tick in the trace (1 = all)
   double match_pos_m = 1.0;      // normal operation "matches" below these mean errors
   double match_att_deg = 5.0;
+  // The vanilla replay's corrections (its ReplayOutcome::corrections) for what-if replays that
+  // synchronise by correction; nullptr: replay() runs the vanilla replay itself first.
+  const std::vector<SyncCorrection>* corrections = nullptr;
 };
+
+// The vanilla replay's synchronisation corrections at sync interval sync_every: what a
+// what-if replay under SyncSource::kCorrection applies. One replay's cost.
+std::vector<SyncCorrection> vanilla_corrections(const ReplayInput& input, int sync_every,
+                                                const ReplayOptions& options = {});
 
 // Throws std::invalid_argument for an inconsistent input (no loop rate, unknown controller
 // variant, sync_every < 1).

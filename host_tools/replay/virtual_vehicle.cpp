@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/math/basic.hpp"
 #include "core/model/quad_model.hpp"
 #include "core/model/rover_model.hpp"
 #include "host_tools/fieldsim/quad_plant_params.hpp"
@@ -122,6 +123,22 @@ void VirtualVehicle::obstacle_contact(const rvp::core::VehicleState& before, flo
 
 void VirtualVehicle::sync(const rvp::core::VehicleState& s) {
   s_ = s;
+  update_rest_state();
+}
+
+void VirtualVehicle::correct(const SyncCorrection& c) {
+  for (int i = 0; i < 3; ++i) {
+    s_.pos_ned_m[i] += c.pos_ned_m[i];
+    s_.vel_ned_mps[i] += c.vel_ned_mps[i];
+    s_.euler_rad[i] = rvp::math::wrap_pi(s_.euler_rad[i] + c.euler_rad[i]);
+  }
+  // Body rates are not corrected: their record-to-replay difference is gyro noise and
+  // estimator lag, not accumulated model error, and adding it would leave a what-if vehicle
+  // (say one held by an obstacle) spinning at a rate it never had.
+  update_rest_state();
+}
+
+void VirtualVehicle::update_rest_state() {
   const float height_m = ground_d_m_ - s_.pos_ned_m[2];
   on_ground_ = quad_ && height_m < 0.02f && std::fabs(s_.vel_ned_mps[2]) < 0.1f;
 }

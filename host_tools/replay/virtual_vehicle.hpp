@@ -18,6 +18,7 @@
 #include "host_tools/fieldsim/crash_state.hpp"
 #include "host_tools/fieldsim/obstacle_map.hpp"
 #include "host_tools/replay/replay_input.hpp"
+#include "host_tools/replay/replay_outcome.hpp"
 
 namespace rvp::replay {
 
@@ -30,6 +31,9 @@ class VirtualVehicle {
 
   // State synchronisation (Algorithm 1 lines 9-11). Contact state follows the new state.
   void sync(const rvp::core::VehicleState& s);
+  // Synchronisation by correction: adds c's position, velocity and attitude deltas (angles
+  // wrapped); body rates are left alone (virtual_vehicle.cpp says why).
+  void correct(const SyncCorrection& c);
 
   const rvp::core::VehicleState& state() const { return s_; }
   // NED acceleration of the last step (model + disturbance; zero while resting on the ground).
@@ -42,6 +46,7 @@ class VirtualVehicle {
 
  private:
   void latch(rvp::fieldsim::CrashKind kind, int obstacle, double t_s);
+  void update_rest_state();  // contact with the ground after the state was overwritten
   void ground_contact(double t_s);
   void obstacle_contact(const rvp::core::VehicleState& before, float dt_s, double t_s, bool pushing);
   static constexpr float kPushThrottle = 0.05f;  // |throttle| below this: coasting, not pushing

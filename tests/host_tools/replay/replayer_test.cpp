@@ -1,6 +1,7 @@
 // Paper Algorithm 1 semantics of the replayer on synthetic inputs: events at their timestamps,
 // zero-order-hold disturbances, state synchronisation every K-th record, policies.
 #include "host_tools/replay/replayer.hpp"
+#include "host_tools/replay/replay_executor.hpp"
 
 #include <gtest/gtest.h>
 
@@ -188,6 +189,115 @@ TEST(Replayer, RejectsBadInput) {
   EXPECT_THROW(replay(in, p), std::invalid_argument);
   in.boot.loop_rate_hz = 0;
   EXPECT_THROW(replay(in, ReplayPolicy{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rvp::replay
+
+namespace rvp::replay {
+namespace {
+
+using testing::passive_rover_input;
+using testing::quad_mission_input;
+
+// A rover pushed north at 1 m/s^2 from rest. Its state records (2 Hz) show that push plus a
+// model error: 0.1 m per record more than the push explains.
+constexpr float kModelError_m = 0.1f;
+
+ReplayInput pushed_rover_with_records() {
+  ReplayInput in = passive_rover_input(3.0);
+  for (int k = 0; k <= 6; ++k) {
+    StateSample s;
+    s.t_us = static_cast<uint64_t>(k) * 500000u;
+    const float t = 0.5f * static_cast<float>(k);
+    s.state.pos_ned_m[0] = 100.0f + 0.5f * t * t + kModelError_m * static_cast<float>(k);
+    s.state.vel_ned_mps[0] = t;
+    in.states.push_back(s);
+  }
+  DisturbanceSample d;
+  d.t_us = 0;
+  d.lin_accel_ned_mps2[0] = 1.0f;
+  in.disturbances.push_back(d);
+  return in;
+}
+
+TEST(ReplayerCorrectionSync, EqualsRecordedSyncWhileTheHistoryIsTheRecordedOne) {
+  const ReplayInput in = pushed_rover_with_records();
+  ReplayPolicy by_record;
+  ReplayPolicy by_correction;
+  by_correction.sync_source = SyncSource::kCorrection;
+  const ReplayOutcome a = replay(in, by_record);
+  const ReplayOutcome b = replay(in, by_correction);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (size_t i = 0; i < a.trace.size(); ++i) {
+    ASSERT_EQ(a.trace[i].synced, b.trace[i].synced) << a.trace[i].t_us;
+    ASSERT_NEAR(a.trace[i].state.pos_ned_m[0], b.trace[i].state.pos_ned_m[0], 1e-4f) << a.trace[i].t_us;
+  }
+  ASSERT_EQ(a.corrections.size(), 7u);
+  // The vanilla replay's corrections are the model error (plus 50 Hz integration error).
+  for (size_t k = 1; k < 7; ++k) EXPECT_NEAR(a.corrections[k].pos_ned_m[0], kModelError_m, 0.01f) << k;
+  EXPECT_NE(to_string(by_correction), to_string(by_record));
+  EXPECT_EQ(to_string(by_correction), "sync=correction");
+}
+
+TEST(ReplayerCorrectionSync, WhatIfKeepsItsOwnPathButLosesTheModelError) {
+  const ReplayInput in = pushed_rover_with_records();
+  ReplayPolicy calm;
+  calm.disturbances = false;  // the what-if: without the push the rover would not have moved
+  const ReplayOutcome dragged = replay(in, calm);
+  calm.sync_source = SyncSource::kCorrection;
+  const ReplayOutcome own = replay(in, calm);
+  for (int k = 1; k <= 6; ++k) {
+    const uint64_t t = static_cast<uint64_t>(k) * 500000u;
+    // Recorded-state sync puts the what-if back where the pushed rover was...
+    EXPECT_EQ(at(dragged, t).state.pos_ned_m[0], in.states[static_cast<size_t>(k)].state.pos_ned_m[0]) << k;
+    // ...correction sync only removes the model error: without the push the rover stays put
+    // but for the 0.1 m per record the model owes.
+    EXPECT_NEAR(at(own, t).state.pos_ned_m[0], 100.0f + kModelError_m * static_cast<float>(k), 0.05f) << k;
+  }
+}
+
+TEST(ReplayerCorrectionSync, ExecutorComputesTheCorrectionsOnceWithTheSameResult) {
+  const ReplayInput in = pushed_rover_with_records();
+  ReplayPolicy p;
+  p.disturbances = false;
+  p.sync_source = SyncSource::kCorrection;
+  const ReplayOutcome alone = replay(in, p);
+  const std::vector<ReplayOutcome> pooled = replay_all(in, {p, ReplayPolicy{}, p}, {}, 2);
+  EXPECT_EQ(pooled[0].digest, alone.digest);
+  EXPECT_EQ(pooled[2].digest, alone.digest);
+  EXPECT_EQ(pooled[1].digest, replay(in, ReplayPolicy{}).digest);
+}
+
+TEST(Replayer, GroundReactionOfTheLandedRecordingDoesNotLiftAnAirborneWhatIf) {
+  // From 8 s the recording rests on the ground and its observer logs the ground's reaction
+  // as an upward "disturbance" beyond gravity. A replay still in the air (here: no sync, so it
+  // keeps flying its mission) must not be lifted by it.
+  ReplayInput in = quad_mission_input(12.0);
+  StateSample ground;
+  in.states.push_back(ground);  // t = 0 on the ground: ground level 0
+  for (uint64_t t = 8000000; t <= in.t_end_us; t += 500000) {
+    StateSample s;
+    s.t_us = t;
+    in.states.push_back(s);
+  }
+  for (DisturbanceSample& d : in.disturbances) {
+    if (d.t_us >= 8000000) d.lin_accel_ned_mps2[2] = -15.0f;
+  }
+  ReplayPolicy p;
+  p.state_sync = false;
+  const ReplayOutcome o = replay(in, p);
+  const float alt_8 = -at(o, 8000000).state.pos_ned_m[2];
+  const float alt_11 = -at(o, 11000000).state.pos_ned_m[2];
+  EXPECT_GT(alt_8, 3.0f);
+  EXPECT_NEAR(alt_11, alt_8, 1.5f);
+  // The same push while the recording was flying is a real disturbance and is applied.
+  ReplayInput flying = in;
+  for (StateSample& s : flying.states) {
+    if (s.t_us >= 8000000) s.state.pos_ned_m[2] = -5.0f;
+  }
+  const ReplayOutcome lifted = replay(flying, p);
+  EXPECT_GT(-at(lifted, 11000000).state.pos_ned_m[2], alt_8 + 3.0f);
 }
 
 }  // namespace
