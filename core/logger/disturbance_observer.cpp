@@ -40,11 +40,11 @@ DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const Act
   DisturbanceEstimate est{};
   if (has_prev_) {
     const ActuatorCommand z = lag_.push(prev_u_);
-    const StepDeviation dev =
-        step_deviation(model_vehicle(model_.vehicle), prev_s_, derivative(prev_s_, z), s, held_, dt_s_, inv_dt_);
+    const VehicleState deriv_prev = derivative(prev_s_, z);
+    const HeldDisturbance d = step_disturbance(model_vehicle(model_.vehicle), prev_s_, deriv_prev, s, inv_dt_);
     for (int i = 0; i < 3; ++i) {
-      sum_d_[i] += dev.d.lin_accel_ned_mps2[i];
-      sum_d_[3 + i] += dev.d.ang_accel_body_radps2[i];
+      sum_d_[i] += d.lin_accel_ned_mps2[i];
+      sum_d_[3 + i] += d.ang_accel_body_radps2[i];
     }
     n_sum_ += 1u;
     const float inv_n = 1.0f / static_cast<float>(n_sum_);
@@ -55,7 +55,13 @@ DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const Act
     if (!shadow_.anchored()) {
       shadow_.anchor(prev_s_);
     }
-    shadow_.advance(derivative(shadow_.state(), z), held_, dt_s_);
+    // A shadow anchored since the last advance sits at prev_s_ (every anchor here is prev_s_):
+    // the model derivative there is deriv_prev, bit for bit — not evaluated twice.
+    if (shadow_.fresh()) {
+      shadow_.advance(deriv_prev, held_, dt_s_);
+    } else {
+      shadow_.advance(derivative(shadow_.state(), z), held_, dt_s_);
+    }
     shadow_.deviation(s, est.pred_err);
     est.valid = true;
   }

@@ -16,10 +16,27 @@ void flatten(const VehicleState& s, float out[kStepStateCount]) noexcept {
 
 }  // namespace
 
+HeldDisturbance step_disturbance(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
+                                 const VehicleState& now, float rate_hz) noexcept {
+  HeldDisturbance d{};
+  for (int i = 0; i < 3; ++i) {
+    d.lin_accel_ned_mps2[i] = (now.vel_ned_mps[i] - prev.vel_ned_mps[i]) * rate_hz - deriv_m.vel_ned_mps[i];
+    d.ang_accel_body_radps2[i] =
+        (now.rates_body_radps[i] - prev.rates_body_radps[i]) * rate_hz - deriv_m.rates_body_radps[i];
+  }
+  if (vehicle == model::ModelVehicle::kRover) {
+    d.lin_accel_ned_mps2[2] = 0.0f;
+    d.ang_accel_body_radps2[0] = 0.0f;
+    d.ang_accel_body_radps2[1] = 0.0f;
+  }
+  return d;
+}
+
 StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
                              const VehicleState& now, const HeldDisturbance& held, float dt_s,
                              float rate_hz) noexcept {
   StepDeviation out{};
+  out.d = step_disturbance(vehicle, prev, deriv_m, now, rate_hz);
   VehicleState pred{};
   for (int i = 0; i < 3; ++i) {
     // The model's Euler step, then the held disturbance's share of the velocity and rate
@@ -30,9 +47,6 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
     pred.rates_body_radps[i] = prev.rates_body_radps[i] + dt_s * deriv_m.rates_body_radps[i];
     pred.vel_ned_mps[i] += dt_s * held.lin_accel_ned_mps2[i];
     pred.rates_body_radps[i] += dt_s * held.ang_accel_body_radps2[i];
-    out.d.lin_accel_ned_mps2[i] = (now.vel_ned_mps[i] - prev.vel_ned_mps[i]) * rate_hz - deriv_m.vel_ned_mps[i];
-    out.d.ang_accel_body_radps2[i] =
-        (now.rates_body_radps[i] - prev.rates_body_radps[i]) * rate_hz - deriv_m.rates_body_radps[i];
   }
   float measured[kStepStateCount];
   float predicted[kStepStateCount];
@@ -48,9 +62,6 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
         out.e[i] = 0.0f;
       }
     }
-    out.d.lin_accel_ned_mps2[2] = 0.0f;
-    out.d.ang_accel_body_radps2[0] = 0.0f;
-    out.d.ang_accel_body_radps2[1] = 0.0f;
   }
   return out;
 }
@@ -72,6 +83,7 @@ void ShadowPrediction::advance(const VehicleState& deriv_m, const HeldDisturbanc
     n.rates_body_radps[1] = 0.0f;
   }
   shadow_ = n;
+  fresh_ = false;
 }
 
 void ShadowPrediction::deviation(const VehicleState& now, float* e) const noexcept {

@@ -52,6 +52,11 @@ struct StepDeviation {
 
 // dt_s: the tick period; rate_hz: 1 / dt_s as the caller holds it exactly (the loop rate), used to
 // scale the finite difference.
+// d^(t) alone (Eq. 3; the d member of step_deviation's result, bit for bit): what the logger
+// needs each tick — the one-step e[] is a diagnostic it does not compute.
+HeldDisturbance step_disturbance(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
+                                 const VehicleState& now, float rate_hz) noexcept;
+
 StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
                              const VehicleState& now, const HeldDisturbance& held, float dt_s,
                              float rate_hz) noexcept;
@@ -88,9 +93,14 @@ class ShadowPrediction {
   void anchor(const VehicleState& s) noexcept {
     shadow_ = s;
     anchored_ = true;
+    fresh_ = true;
   }
-  void invalidate() noexcept { anchored_ = false; }
+  void invalidate() noexcept { anchored_ = fresh_ = false; }
   bool anchored() const noexcept { return anchored_; }
+  // Anchored and not advanced since: state() is the anchor state itself, so a derivative the
+  // caller already has at that state can be reused (DisturbanceObserver: one model evaluation
+  // instead of two on the tick after a re-anchor).
+  bool fresh() const noexcept { return fresh_; }
   const VehicleState& state() const noexcept { return shadow_; }
   // One tick: deriv_m = the model derivative at state() with this tick's lagged command z(t).
   void advance(const VehicleState& deriv_m, const HeldDisturbance& held, float dt_s) noexcept;
@@ -100,6 +110,7 @@ class ShadowPrediction {
  private:
   model::ModelVehicle vehicle_;
   bool anchored_ = false;
+  bool fresh_ = false;
   VehicleState shadow_{};
 };
 

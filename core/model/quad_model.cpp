@@ -42,9 +42,11 @@ QuadCoefficients QuadCoefficients::from_array(const std::array<float, kCount>& a
   return c;
 }
 
-QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u,
-                               float thrust_expo) noexcept {
-  const EulerTrig t = euler_trig(s);
+namespace {
+
+// The regressors from the attitude's sines and cosines already computed (quad_derivative needs
+// them too: one euler_trig per derivative, not two — the same values, so bit-identical).
+QuadRegressors regressors_from_trig(const EulerTrig& t, const ActuatorCommand& u, float thrust_expo) noexcept {
   float sum_sq = 0.0f;
   QuadRegressors r{};
   for (int i = 0; i < 4; ++i) {
@@ -67,10 +69,17 @@ QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u,
   return r;
 }
 
+}  // namespace
+
+QuadRegressors quad_regressors(const VehicleState& s, const ActuatorCommand& u,
+                               float thrust_expo) noexcept {
+  return regressors_from_trig(euler_trig(s), u, thrust_expo);
+}
+
 VehicleState quad_derivative(const QuadCoefficients& c, const VehicleState& s,
                              const ActuatorCommand& u) noexcept {
-  const QuadRegressors r = quad_regressors(s, u, c.thrust_expo);
   const EulerTrig t = euler_trig(s);
+  const QuadRegressors r = regressors_from_trig(t, u, c.thrust_expo);
   VehicleState d{};
   for (int i = 0; i < 3; ++i) d.pos_ned_m[i] = s.vel_ned_mps[i];
   d.vel_ned_mps[0] = c.thrust_mps2 * r.thrust_ned[0] - c.drag_xy_per_s * s.vel_ned_mps[0];

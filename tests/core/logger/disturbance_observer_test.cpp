@@ -179,5 +179,75 @@ TEST(StepDeviation, YawDeviationWrapsAcrossPi) {
   EXPECT_NEAR(s.e[8], 2.0f * 3.14159265f - 6.28f, 1e-5f);
 }
 
+// The observer evaluates the model once on the tick after a re-anchor (the shadow then sits at
+// s(t-1), where d^ needs the derivative anyway) and skips the one-step e[] diagnostic. Its output
+// must be bit-identical to the plain definition: d^ from step_deviation with the derivative at
+// s(t-1), the shadow advanced with its own derivative evaluation, every tick. Noisy states (the
+// shadow drifts away from s(t-1)) with holds and State-record anchors at irregular ticks.
+TEST(DisturbanceObserver, SharedModelEvaluationIsBitIdenticalToTheDefinition) {
+  const LoggerModel m = rvp::test::synthetic_quad_model();
+  DisturbanceObserver obs(m, 400);
+  ModelTrajectory v(m, 400);
+  v.set_disturbance(0.5f, -0.3f, 0.2f, 1.0f, -2.0f, 0.5f);
+  model::CommandLag lag = model::quad_command_lag(m.quad, v.dt_s());
+  ShadowPrediction shadow(model::ModelVehicle::kQuad);
+  HeldDisturbance held{};
+  VehicleState prev{};
+  ActuatorCommand prev_u{};
+  float sum[6] = {};
+  uint32_t n = 0;
+  int fresh_ticks = 0;
+  for (int t = 0; t < 1200; ++t) {
+    VehicleState s = v.state();
+    for (int i = 0; i < 3; ++i) {  // measurement noise: deterministic, different per state
+      s.vel_ned_mps[i] += 0.01f * std::sin(0.37f * static_cast<float>(t * (i + 2)));
+      s.rates_body_radps[i] += 0.02f * std::sin(0.91f * static_cast<float>(t * (i + 3)));
+      s.euler_rad[i] += 0.001f * std::sin(0.53f * static_cast<float>(t * (i + 1)));
+    }
+    const DisturbanceEstimate est = obs.update(s, v.command());
+    if (t > 0) {
+      const ActuatorCommand z = lag.push(prev_u);
+      const StepDeviation dev =
+          step_deviation(model::ModelVehicle::kQuad, prev, model::quad_derivative(m.quad, prev, z), s, held,
+                         v.dt_s(), 400.0f);
+      for (int i = 0; i < 3; ++i) {
+        sum[i] += dev.d.lin_accel_ned_mps2[i];
+        sum[3 + i] += dev.d.ang_accel_body_radps2[i];
+      }
+      n += 1u;
+      const float inv_n = 1.0f / static_cast<float>(n);
+      if (!shadow.anchored()) shadow.anchor(prev);
+      fresh_ticks += shadow.fresh() ? 1 : 0;
+      shadow.advance(model::quad_derivative(m.quad, shadow.state(), z), held, v.dt_s());
+      float e[kStepStateCount];
+      shadow.deviation(s, e);
+      ASSERT_TRUE(est.valid);
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_EQ(est.lin_accel_ned_mps2[i], sum[i] * inv_n) << t;
+        ASSERT_EQ(est.ang_accel_body_radps2[i], sum[3 + i] * inv_n) << t;
+      }
+      for (uint32_t i = 0; i < kStepStateCount; ++i) ASSERT_EQ(est.pred_err[i], e[i]) << t << " " << i;
+      if (t % 7 == 3 || (t > 600 && t % 2 == 0)) {  // a Disturbance sample: hold and re-anchor
+        obs.hold(est);
+        for (int i = 0; i < 3; ++i) {
+          held.lin_accel_ned_mps2[i] = est.lin_accel_ned_mps2[i];
+          held.ang_accel_body_radps2[i] = est.ang_accel_body_radps2[i];
+        }
+        for (float& x : sum) x = 0.0f;
+        n = 0u;
+        shadow.anchor(s);
+      } else if (t % 50 == 0) {  // a State record: re-anchor only
+        obs.anchor();
+        shadow.anchor(s);
+      }
+    }
+    prev = s;
+    prev_u = v.command();
+    v.advance();
+  }
+  EXPECT_GT(fresh_ticks, 300);   // the shared path ran
+  EXPECT_LT(fresh_ticks, 1000);  // and so did the second evaluation
+}
+
 }  // namespace
 }  // namespace rvp::core
