@@ -54,7 +54,6 @@ SyncCorrection correction(size_t record_index, const rvp::core::VehicleState& re
     c.pos_ned_m[i] = rec.pos_ned_m[i] - before.pos_ned_m[i];
     c.vel_ned_mps[i] = rec.vel_ned_mps[i] - before.vel_ned_mps[i];
     c.euler_rad[i] = rvp::math::wrap_pi(rec.euler_rad[i] - before.euler_rad[i]);
-    c.rates_body_radps[i] = rec.rates_body_radps[i] - before.rates_body_radps[i];
   }
   return c;
 }
@@ -138,6 +137,12 @@ void ReplayRun::schedule_events() {
 }
 
 void ReplayRun::start() {
+  // The virtual vehicle's rates model the copter's state rates, which are already the
+  // INS_GYRO_FILTER-filtered gyro (the model is identified on them) and the synthesiser emits
+  // them as the gyro: filtering them again would add the filter's lag twice to the rate loop.
+  // So the replay's autopilot runs with the gyro filter off (a what-if of INS_GYRO_FILTER itself
+  // is therefore not replayable).
+  if (in_.boot.vehicle == rvp::proto::VEHICLE_QUAD) (void)ap_->set_param("INS_GYRO_FILTER", 0.0f, 0);
   for (const auto& [name, value] : p_.thresholds) {
     const rvp::Status st = ap_->set_param(name, value, 0);
     out_.events.push_back({0, -1, "threshold " + name,
@@ -165,6 +170,11 @@ void ReplayRun::apply(const Scheduled& s, uint64_t t_us) {
     case ReplayEventKind::kParamSet:
       if (p_.thresholds.count(e.name) != 0) {
         a.result = "overridden by policy";
+        out_.events.push_back(a);
+        return;
+      }
+      if (e.name == "INS_GYRO_FILTER" && in_.boot.vehicle == rvp::proto::VEHICLE_QUAD) {
+        a.result = "not replayed (the virtual vehicle's rates are already filtered; start())";
         out_.events.push_back(a);
         return;
       }
@@ -212,7 +222,6 @@ bool ReplayRun::apply_correction(size_t record_index) {
   vehicle_.correct(c[next_correction_++]);
   return true;
 }
-
 
 bool ReplayRun::recorded_resting(uint64_t t_us) const {
   // A recent state record (sync_states ran this tick) says the recorded vehicle sat on the

@@ -6,8 +6,7 @@
 //      them; injected events likewise; threshold overrides win over recorded sets;
 //   2. every state record due at t is counted; at every K-th (policy.sync_every, counting from
 //      the first record) the vehicle is synchronised (policy.sync_source): replaced by the
-//      record (vanilla) or, for a what-if, corrected by the vanilla replay's correction at that
-//      record (see SyncSource);
+//      record, or corrected by the vanilla replay's correction at that record (SyncSource);
 //   3. sensors read by the autopilot: synthesised from the vehicle state, or the recorded
 //      reading, or nothing (policy.sensors);
 //   4. the autopilot tick -> actuator command;
