@@ -137,12 +137,6 @@ void ReplayRun::schedule_events() {
 }
 
 void ReplayRun::start() {
-  // The virtual vehicle's rates model the copter's state rates, which are already the
-  // INS_GYRO_FILTER-filtered gyro (the model is identified on them) and the synthesiser emits
-  // them as the gyro: filtering them again would add the filter's lag twice to the rate loop.
-  // So the replay's autopilot runs with the gyro filter off (a what-if of INS_GYRO_FILTER itself
-  // is therefore not replayable).
-  if (in_.boot.vehicle == rvp::proto::VEHICLE_QUAD) (void)ap_->set_param("INS_GYRO_FILTER", 0.0f, 0);
   for (const auto& [name, value] : p_.thresholds) {
     const rvp::Status st = ap_->set_param(name, value, 0);
     out_.events.push_back({0, -1, "threshold " + name,
@@ -170,11 +164,6 @@ void ReplayRun::apply(const Scheduled& s, uint64_t t_us) {
     case ReplayEventKind::kParamSet:
       if (p_.thresholds.count(e.name) != 0) {
         a.result = "overridden by policy";
-        out_.events.push_back(a);
-        return;
-      }
-      if (e.name == "INS_GYRO_FILTER" && in_.boot.vehicle == rvp::proto::VEHICLE_QUAD) {
-        a.result = "not replayed (the virtual vehicle's rates are already filtered; start())";
         out_.events.push_back(a);
         return;
       }
