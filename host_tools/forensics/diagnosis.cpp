@@ -1,11 +1,15 @@
 #include "host_tools/forensics/diagnosis.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <initializer_list>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "core/control/param_table.hpp"
+#include "host_tools/forensics/state_replay.hpp"
 #include "host_tools/replay/replay_executor.hpp"
 
 namespace rvp::forensics {
@@ -16,7 +20,6 @@ using rvp::core::ParamTable;
 using rvp::replay::ReplayEventKind;
 using rvp::replay::ReplayOutcome;
 using rvp::replay::ReplayPolicy;
-using rvp::replay::SensorSource;
 
 rvp::core::Vehicle vehicle_of(const replay::ReplayInput& in) {
   return in.quad() ? rvp::core::Vehicle::kCopter : rvp::core::Vehicle::kRover;
@@ -79,36 +82,6 @@ ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandida
   return p;
 }
 
-double pos_distance(const rvp::core::VehicleState& a, const rvp::core::VehicleState& b) {
-  double s = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = static_cast<double>(a.pos_ned_m[k]) - static_cast<double>(b.pos_ned_m[k]);
-    s += d * d;
-  }
-  return std::sqrt(s);
-}
-
-// e(t) between two replays on the time base of `a` (latest sample of b at or before t).
-void error_curve(const ReplayOutcome& a, const ReplayOutcome& b, std::vector<double>* t_s, std::vector<double>* e) {
-  size_t j = 0;
-  for (const replay::ReplaySample& s : a.trace) {
-    while (j + 1 < b.trace.size() && b.trace[j + 1].t_us <= s.t_us) ++j;
-    if (b.trace.empty() || b.trace[j].t_us > s.t_us) continue;
-    t_s->push_back(static_cast<double>(s.t_us) * 1e-6);
-    e->push_back(pos_distance(s.state, b.trace[j].state));
-  }
-}
-
-void set_source(replay::SensorSources& src, ScgSensor s, SensorSource v) {
-  switch (s) {
-    case ScgSensor::kGps: src.gps = v; break;
-    case ScgSensor::kBaro: src.baro = v; break;
-    case ScgSensor::kRangefinder: src.rangefinder = v; break;
-    case ScgSensor::kImu: src.imu = v; break;
-    case ScgSensor::kCompass: src.mag = v; break;
-  }
-}
-
 std::string root_cause_line(const Diagnosis& d) {
   std::string line = "root cause: ";
   bool first_set = true;
@@ -128,6 +101,300 @@ std::string root_cause_line(const Diagnosis& d) {
     }
   }
   return line;
+}
+
+// ---- spoofing analysis (paper §IV-B) ----
+// Tolerances: what a genuine sensor's intrinsic error reaches against its reference.
+constexpr double kAccidentXyTolM = 3.0;    // GPS horizontal noise + motion between readings
+constexpr double kAccidentZTolM = 3.0;     // baro / GPS vertical noise near the ground
+constexpr double kAccidentWindowS = 0.5;   // readings this close to the accident time
+constexpr double kHeightTolM = 3.0;        // two height sources over the flight
+constexpr double kDeadReckonWindowS = 2.0; // IMU dead reckoning from a verified fix
+constexpr double kDeadReckonStepS = 0.25;  // a window starts every step
+constexpr double kDeadReckonXyTolM = 4.0;
+constexpr double kDeadReckonZTolM = 3.0;
+constexpr double kYawTolRad = 20.0 * 3.14159265358979323846 / 180.0;  // compass offset ±6° + gyro yaw drift
+constexpr double kGuardS = 1.0;            // an impact accident itself is not compared
+constexpr double kStartSmoothS = 0.6;      // second-derivative smoothing (start_time.hpp)
+
+using rvp::core::EstimatorSources;
+
+EstimatorSources only(std::initializer_list<ScgSensor> on) {
+  EstimatorSources s{false, false, false, false};
+  for (ScgSensor x : on) {
+    if (x == ScgSensor::kGps) s.gps = true;
+    if (x == ScgSensor::kBaro) s.baro = true;
+    if (x == ScgSensor::kCompass) s.mag = true;
+    if (x == ScgSensor::kRangefinder) s.rangefinder = true;
+  }
+  return s;
+}
+
+double wrap_pi(double a) {
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  while (a > two_pi / 2.0) a -= two_pi;
+  while (a <= -two_pi / 2.0) a += two_pi;
+  return a;
+}
+
+// One sensor's recorded readings of a fusion state: NED position (GPS) or height (z = down).
+struct Reading {
+  double t = 0.0;
+  double p[3] = {0.0, 0.0, 0.0};
+};
+
+class SpoofingAnalysis {
+ public:
+  explicit SpoofingAnalysis(const replay::ReplayInput& in) : in_(in) {
+    t_acc_ = in.accident.recorded_happened.value_or(false) ? in.accident.recorded_t_s : -1.0;
+    // An impact is no sensor's business: crashes are compared up to kGuardS before; a deviation
+    // or oscillation accident is a state the sensors saw, compared up to its time.
+    const bool impact = in.accident.recorded_kind.rfind("crash", 0) == 0 || in.accident.recorded_kind == "collision";
+    guard_s_ = impact ? kGuardS : 0.0;
+    t_cmp_end_ = t_acc_ > 0.0 ? t_acc_ - guard_s_ : static_cast<double>(in.t_end_us) * 1e-6;
+    for (const replay::ReplayEvent& e : in.events) {
+      if (e.kind == ReplayEventKind::kArm && e.value > 0.5f) { t_arm_ = static_cast<double>(e.t_us) * 1e-6; break; }
+    }
+  }
+  size_t replays = 0;
+  double t_cmp_end() const { return t_cmp_end_; }
+  double guard_s() const { return guard_s_; }
+
+  SensorCheck check(ScgSensor s, const std::vector<ScgReference>& refs) {
+    SensorCheck c;
+    double worst = -1.0;
+    bool any = false;
+    for (const ScgReference& r : refs) {
+      SensorCheck one;
+      const bool usable = r.accident ? against_accident(s, r.state, &one) : against_sensor(s, r, &one);
+      if (!usable) continue;
+      c.evidence += (any ? "; " : "") + one.evidence;
+      any = true;
+      const double ratio = one.tolerance > 0.0 ? one.error / one.tolerance : 0.0;
+      if (!one.consistent) c.consistent = false;
+      if (ratio > worst) {
+        worst = ratio;
+        c.error = one.error;
+        c.tolerance = one.tolerance;
+        c.t_s = std::move(one.t_s);
+        c.error_curve = std::move(one.error_curve);
+      }
+      c.replays += one.replays;
+    }
+    c.usable = any;
+    if (!any) c.evidence = "no usable reference";
+    replays += c.replays;
+    return c;
+  }
+
+  // The replay error between spoofed sensor s and a verified sensor sharing a fusion state,
+  // for the second-derivative analysis (Eq. 7-15): the GPS readings vs IMU-only dead reckoning
+  // (from the arming) on pos_xy, baro vs GPS height on pos_z, compass vs gyro yaw.
+  void start_time_curve(ScgSensor s, const std::vector<ScgSensor>& verified, std::vector<double>* t,
+                        std::vector<double>* e) {
+    auto has = [&](ScgSensor x) { return std::find(verified.begin(), verified.end(), x) != verified.end(); };
+    if ((s == ScgSensor::kGps && has(ScgSensor::kImu)) || (s == ScgSensor::kImu && has(ScgSensor::kGps))) {
+      StateReplayOptions o;
+      o.sources = only({});
+      o.anchor = only({ScgSensor::kGps, ScgSensor::kBaro});
+      o.restrict_from_s = t_arm_;
+      o.t_end_s = t_cmp_end_;
+      o.sample_every_s = 0.0;
+      const std::vector<StateReplaySample> dr = replay_state(in_, o);
+      ++replays;
+      // At the GPS reading times (no interpolation between noisy fixes).
+      size_t j = 0;
+      for (const Reading& g : readings(ScgSensor::kGps)) {
+        if (!in_span(g.t)) continue;
+        while (j + 1 < dr.size() && dr[j + 1].t_s <= g.t) ++j;
+        if (dr.empty() || dr[j].t_s > g.t) continue;
+        t->push_back(g.t);
+        e->push_back(std::hypot(dr[j].pos_ned_m[0] - g.p[0], dr[j].pos_ned_m[1] - g.p[1]));
+      }
+    } else if (s == ScgSensor::kCompass && has(ScgSensor::kImu)) {
+      yaw_curve(t, e);
+      replays += 2;
+    } else if ((s == ScgSensor::kBaro && has(ScgSensor::kGps)) || (s == ScgSensor::kGps && has(ScgSensor::kBaro))) {
+      reading_curve(readings(s), readings(s == ScgSensor::kBaro ? ScgSensor::kGps : ScgSensor::kBaro), t, e);
+    }
+  }
+
+ private:
+  // GPS position, baro height (z = -alt) or rangefinder height (z = -range, uncorrected).
+  std::vector<Reading> readings(ScgSensor s) const {
+    std::vector<Reading> out;
+    for (const replay::RawSensorSample& r : in_.raw_sensors) {
+      Reading x;
+      x.t = static_cast<double>(r.t_us) * 1e-6;
+      if (s == ScgSensor::kGps && r.has_gps && r.frame.gps.fresh && r.frame.gps.has_fix) {
+        for (int i = 0; i < 3; ++i) x.p[i] = r.frame.gps.pos_ned_m[i];
+      } else if (s == ScgSensor::kBaro && r.has_baro && r.frame.baro.fresh) {
+        x.p[2] = -static_cast<double>(r.frame.baro.alt_m);
+      } else {
+        continue;
+      }
+      out.push_back(x);
+    }
+    return out;
+  }
+
+  // Linear interpolation of readings at t (false outside their span).
+  static bool at(const std::vector<Reading>& r, double t, size_t* j, double out[3]) {
+    if (r.empty() || t < r.front().t || t > r.back().t) return false;
+    while (*j + 1 < r.size() && r[*j + 1].t < t) ++*j;
+    const Reading& a = r[*j];
+    const Reading& b = *j + 1 < r.size() ? r[*j + 1] : a;
+    const double f = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0.0;
+    for (int i = 0; i < 3; ++i) out[i] = a.p[i] + f * (b.p[i] - a.p[i]);
+    return true;
+  }
+
+  bool in_span(double t) const { return t >= t_arm_ && t <= t_cmp_end_; }
+
+  // A replay's position vs a verified sensor's readings (xy or z), over the compared span.
+  void compare(const std::vector<StateReplaySample>& rp, const std::vector<Reading>& ref, bool xy,
+               std::vector<double>* t, std::vector<double>* e) const {
+    size_t j = 0;
+    for (const StateReplaySample& x : rp) {
+      double p[3];
+      if (!in_span(x.t_s) || !at(ref, x.t_s, &j, p)) continue;
+      t->push_back(x.t_s);
+      e->push_back(xy ? std::hypot(x.pos_ned_m[0] - p[0], x.pos_ned_m[1] - p[1]) : std::fabs(x.pos_ned_m[2] - p[2]));
+    }
+  }
+
+  // Height readings of one sensor vs another's (interpolated), at the first one's times.
+  void reading_curve(const std::vector<Reading>& a, const std::vector<Reading>& b, std::vector<double>* t,
+                     std::vector<double>* e) const {
+    size_t j = 0;
+    for (const Reading& x : a) {
+      double p[3];
+      if (!in_span(x.t) || !at(b, x.t, &j, p)) continue;
+      t->push_back(x.t);
+      e->push_back(std::fabs(x.p[2] - p[2]));
+    }
+  }
+
+  // Compass-fused yaw vs gyro-only yaw (the filter with the compass vs without): two replays.
+  void yaw_curve(std::vector<double>* t, std::vector<double>* e) {
+    StateReplayOptions oa, ob;
+    oa.sources = only({ScgSensor::kCompass});
+    ob.sources = only({});
+    oa.t_end_s = ob.t_end_s = t_cmp_end_;
+    const std::vector<StateReplaySample> ra = replay_state(in_, oa), rb = replay_state(in_, ob);
+    for (size_t i = 0; i < ra.size() && i < rb.size(); ++i) {
+      if (!in_span(ra[i].t_s)) continue;
+      t->push_back(ra[i].t_s);
+      e->push_back(std::fabs(wrap_pi(ra[i].euler_rad[2] - rb[i].euler_rad[2])));
+    }
+  }
+
+  // The recorded readings of s near the accident time vs the genuine accident state.
+  bool against_accident(ScgSensor s, const std::string& state, SensorCheck* c) const {
+    if (!in_.accident.genuine_pos_ned_m || t_acc_ < 0.0) return false;
+    const std::array<double, 3>& g = *in_.accident.genuine_pos_ned_m;
+    const bool xy = state == "pos_xy";
+    if (s != ScgSensor::kGps && !(s == ScgSensor::kBaro && !xy) && !(s == ScgSensor::kRangefinder && !xy)) {
+      return false;  // IMU / compass: no direct reading of the accident state
+    }
+    double best = -1.0;
+    for (const replay::RawSensorSample& r : in_.raw_sensors) {
+      const double t = static_cast<double>(r.t_us) * 1e-6;
+      if (t < t_acc_ - kAccidentWindowS || t > t_acc_ + kAccidentWindowS) continue;
+      double err = -1.0;
+      if (s == ScgSensor::kGps && r.has_gps && r.frame.gps.has_fix) {
+        const float* p = r.frame.gps.pos_ned_m;
+        err = xy ? std::hypot(static_cast<double>(p[0]) - g[0], static_cast<double>(p[1]) - g[1])
+                 : std::fabs(static_cast<double>(p[2]) - g[2]);
+      } else if (s == ScgSensor::kBaro && r.has_baro) {
+        err = std::fabs(static_cast<double>(r.frame.baro.alt_m) + g[2]);
+      } else if (s == ScgSensor::kRangefinder && r.has_range && r.frame.range.healthy) {
+        err = std::fabs(static_cast<double>(r.frame.range.dist_m) + g[2]);
+      }
+      if (err >= 0.0 && (best < 0.0 || err < best)) best = err;
+    }
+    if (best < 0.0) return false;
+    c->error = best;
+    c->tolerance = xy ? kAccidentXyTolM : kAccidentZTolM;
+    c->consistent = best <= c->tolerance;
+    c->evidence = std::string("recorded ") + sensor_name(s) + " vs genuine accident " + state + ": " + number(best) +
+                  " m (tolerance " + number(c->tolerance) + " m)";
+    return true;
+  }
+
+  // The data path of s alone vs the verified reference's on their shared fusion state.
+  bool against_sensor(ScgSensor s, const ScgReference& r, SensorCheck* c) {
+    const ScgSensor v = r.sensor;
+    const bool pos = r.state == "pos_xy" || r.state == "pos_z";
+    const bool xy = r.state == "pos_xy";
+    std::string what;
+    if (s == ScgSensor::kImu && pos && (v == ScgSensor::kGps || v == ScgSensor::kBaro)) {
+      // Dead reckoning with the IMU alone for kDeadReckonWindowS from the v-fused state, vs v's
+      // readings at the window's end.
+      const std::vector<StateReplaySample> w =
+          windowed_replay(in_, only({v}), only({}), kDeadReckonWindowS, kDeadReckonStepS, t_cmp_end_);
+      c->replays = 1;  // one filter replay, forked into w.size() windows
+      compare(w, readings(v), xy, &c->t_s, &c->error_curve);
+      c->tolerance = xy ? kDeadReckonXyTolM : kDeadReckonZTolM;
+      what = "IMU-only dead reckoning (" + std::to_string(w.size()) + " windows of " + number(kDeadReckonWindowS) +
+             " s from the " + sensor_name(v) + "-fused state) vs " + sensor_name(v) + " readings on " + r.state;
+    } else if (s == ScgSensor::kCompass && r.state == "yaw" && v == ScgSensor::kImu) {
+      yaw_curve(&c->t_s, &c->error_curve);
+      c->replays = 2;
+      c->tolerance = kYawTolRad;
+      what = "compass-fused vs IMU-only (gyro) yaw, rad";
+    } else if (r.state == "pos_z" && (s == ScgSensor::kGps || s == ScgSensor::kBaro) &&
+               (v == ScgSensor::kGps || v == ScgSensor::kBaro)) {
+      reading_curve(readings(s), readings(v), &c->t_s, &c->error_curve);
+      c->tolerance = kHeightTolM;
+      what = std::string("recorded ") + sensor_name(s) + " vs " + sensor_name(v) + " height";
+    } else if (s == ScgSensor::kRangefinder && r.state == "pos_z" && (v == ScgSensor::kGps || v == ScgSensor::kBaro)) {
+      // The recorded range, tilt-corrected by the v-fused filter's attitude, vs v's height
+      // readings (flat ground at home altitude).
+      StateReplayOptions ro;
+      ro.sources = only({v});
+      ro.t_end_s = t_cmp_end_;
+      ro.sample_every_s = 0.0;
+      const std::vector<StateReplaySample> att = replay_state(in_, ro);
+      c->replays = 1;
+      const std::vector<Reading> ref = readings(v);
+      size_t j = 0, k = 0;
+      for (const replay::RawSensorSample& x : in_.raw_sensors) {
+        if (!x.has_range || !x.frame.range.fresh || !x.frame.range.healthy) continue;
+        const double t = static_cast<double>(x.t_us) * 1e-6;
+        double p[3];
+        if (!in_span(t) || att.empty() || !at(ref, t, &j, p)) continue;
+        while (k + 1 < att.size() && att[k + 1].t_s <= t) ++k;
+        const double h = static_cast<double>(x.frame.range.dist_m) * std::cos(att[k].euler_rad[0]) *
+                         std::cos(att[k].euler_rad[1]);
+        c->t_s.push_back(t);
+        c->error_curve.push_back(std::fabs(h + p[2]));
+      }
+      c->tolerance = kHeightTolM;
+      what = std::string("recorded rangefinder height vs ") + sensor_name(v) + " height";
+    } else {
+      return false;
+    }
+    if (c->t_s.empty()) return false;
+    c->error = *std::max_element(c->error_curve.begin(), c->error_curve.end());
+    c->consistent = c->error <= c->tolerance;
+    c->evidence = what + ": max error " + number(c->error) + " (tolerance " + number(c->tolerance) + ")";
+    return true;
+  }
+
+  const replay::ReplayInput& in_;
+  double t_acc_ = -1.0;
+  double t_cmp_end_ = 0.0;
+  double guard_s_ = 0.0;
+  double t_arm_ = 0.0;
+};
+
+// The start-time analysis of a replay error curve that ends at the compared span's end.
+StartTimeOptions start_options(double guard_s) {
+  StartTimeOptions o;
+  o.smooth_s = kStartSmoothS;
+  o.guard_s = guard_s;
+  return o;
 }
 
 }  // namespace
@@ -226,39 +493,27 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       d.verdict = "unexplained: no mutation of events, thresholds or disturbances avoids the accident";
     }
   } else {
-    // Spoofing analysis along the SCG.
-    ReplayPolicy clean;
-    clean.state_sync = false;
-    const ReplayOutcome clean_run = replay::replay_all(input, {clean}, o.replay, o.threads).front();
-    ++d.replays;
-    std::map<int, SpoofedSensor> curves;
-    SensorCheckFn check = [&](ScgSensor s, const std::vector<ScgReference>&) {
-      ReplayPolicy p = clean;
-      set_source(p.sensors, s, SensorSource::kRecorded);
-      const ReplayOutcome r = replay::replay_all(input, {p}, o.replay, o.threads).front();
-      SensorCheck c;
-      c.replays = 1;
-      error_curve(r, clean_run, &c.t_s, &c.error_curve);
-      for (double e : c.error_curve) c.error = std::max(c.error, e);
-      c.tolerance = o.check_tolerance_m;
-      c.consistent = c.error <= c.tolerance;
-      c.evidence = std::string("replay with recorded ") + sensor_name(s) + " vs clean replay: max position error " +
-                   number(c.error) + " m (tolerance " + number(c.tolerance) + " m)" +
-                   (r.accident.happened ? ", reaches an accident (" + r.accident.kind + ")" : "");
-      report(d.replays + 1, -1, std::string("validating ") + sensor_name(s));
+    // Spoofing analysis along the SCG: state-computation replays over the recorded readings
+    // (state_replay.hpp), each check comparing only the fusion state its references share.
+    SpoofingAnalysis sa(input);
+    SensorCheckFn check = [&](ScgSensor s, const std::vector<ScgReference>& refs) {
+      SensorCheck c = sa.check(s, refs);
+      report(d.replays + sa.replays, -1, std::string("validating ") + sensor_name(s));
       return c;
     };
     d.validation = validate_sensors(input.quad() ? quad_scg() : rover_scg(), check);
-    d.replays += d.validation.replays;
-    const double t_acc = input.accident.recorded_t_s > 0.0 ? input.accident.recorded_t_s : -1.0;
     for (const ValidationStep& st : d.validation.steps) {
       if (st.check.consistent) continue;
       SpoofedSensor sp;
       sp.sensor = st.sensor;
-      sp.analysis = detect_start_time(st.check.t_s, st.check.error_curve, t_acc);
+      std::vector<double> t, e;
+      sa.start_time_curve(st.sensor, d.validation.verified, &t, &e);
+      if (t.empty()) { t = st.check.t_s; e = st.check.error_curve; }
+      sp.analysis = detect_start_time(t, e, sa.t_cmp_end() + sa.guard_s(), start_options(sa.guard_s()));
       sp.start_s = sp.analysis.start_s;
       d.spoofed.push_back(std::move(sp));
     }
+    d.replays = 1 + sa.replays;
     for (ScgSensor s : d.validation.unverifiable) d.spoofed.push_back({s, true, std::nullopt, {}});
     if (d.spoofed.empty()) {
       d.kind = DiagnosisKind::kExternalDisturbance;

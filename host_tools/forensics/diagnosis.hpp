@@ -3,13 +3,21 @@
 //      non-spoofing what-if search (root_cause_search.hpp) over the recorded commanded events
 //      and the vehicle's safety-check thresholds, with disturbances as the last resort
 //      ("external disturbance").
-//   2. Otherwise -> spoofing analysis: gradual validation along the SCG (gradual_validation.hpp).
-//      Checking sensor s: replay with state synchronisation off, every sensor synthesised from
-//      the replayed state (clean) except s, which reads its recorded values. A genuine s gives
-//      about the clean replay; a spoofed s drives the virtual vehicle as it drove the real one.
-//      The replay error e(t) = |pos(s recorded) - pos(clean)| beyond check_tolerance_m means s
-//      is spoofed; its start time comes from e(t) by second-derivative analysis (start_time.hpp).
-//      No sensor spoofed -> "external disturbance, no spoofing".
+//   2. Otherwise -> spoofing analysis: gradual validation along the SCG (gradual_validation.hpp)
+//      from the genuine accident state (AccidentSpec::genuine_pos_ned_m, measured on site).
+//      A check compares only the fusion state the sensor shares with each reference it is
+//      given: against the accident state, the sensor's recorded readings within 0.5 s of the
+//      accident (GPS position, baro altitude, rangefinder height); against a verified sensor,
+//      state-computation replays (state_replay.hpp: the vehicle's navigation filter over the
+//      recorded readings, open loop) with only the checked sensor vs only the reference on
+//      that state - IMU: 2 s dead-reckoning windows (every 0.25 s) from the reference-fused
+//      state vs the reference readings (pos_xy / pos_z); compass: compass-fused vs gyro-only yaw; baro /
+//      GPS height: one height source vs the other; rangefinder: recorded height vs the
+//      reference's height. (A closed-loop replay fed a spoofed sensor reproduces the spoof's
+//      physical effect, so it cannot tell a genuine from a spoofed sensor.) A spoofed
+//      sensor's start time: second-derivative analysis (start_time.hpp) of the replay error
+//      between it alone and a verified sensor alone on a shared state (GPS vs IMU on pos_xy
+//      as in Eq. 7-15). No sensor spoofed -> "external disturbance, no spoofing".
 // Replays run through replay::replay_all (parallel, thread-count independent). Host only.
 #pragma once
 #include <cstdint>
@@ -32,7 +40,6 @@ struct DiagnosisOptions {
   unsigned threads = 2;
   uint64_t seed = 1;
   size_t max_replays = 300;
-  double check_tolerance_m = 2.0;   // spoofing check: max |pos(s recorded) - pos(clean)|
   replay::ReplayOptions replay;     // trace decimation, match tolerances
   // Progress: replays done, best (f1 + f2) so far (-1 none), phase text.
   std::function<void(size_t replays, int best, const std::string& phase)> progress;

@@ -16,6 +16,9 @@ namespace rvp::forensics {
 
 struct SensorCheck {
   bool consistent = true;     // the sensor agrees with its references
+  // false: none of the references could be compared (e.g. no reading near the accident); the
+  // sensor stays undecided and is retried when more sensors are verified.
+  bool usable = true;
   double error = 0.0;         // the compared quantity (e.g. max position error, m)
   double tolerance = 0.0;
   size_t replays = 0;         // replays the check needed

@@ -212,6 +212,10 @@ void read_accident_json(const std::string& path, AccidentSpec* spec) {
   if (std::regex_search(text, m, std::regex("\"t_s\"\\s*:\\s*([-0-9.eE+]+)"))) {
     spec->recorded_t_s = std::stod(m[1]);
   }
+  const std::string num = "\\s*([-0-9.eE+]+)\\s*";
+  if (std::regex_search(text, m, std::regex("\"pos_ned_m\"\\s*:\\s*\\[" + num + "," + num + "," + num + "\\]"))) {
+    spec->genuine_pos_ned_m = std::array<double, 3>{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+  }
 }
 
 }  // namespace rvp::replay

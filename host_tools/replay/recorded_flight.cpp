@@ -55,6 +55,10 @@ RecordedFlight record_flight(const rvp::proto::Scenario& scenario, const rvp::co
   f.input.accident.recorded_happened = f.result.accident.happened;
   f.input.accident.recorded_kind = f.result.accident.kind;
   f.input.accident.recorded_t_s = f.result.accident.t_s;
+  if (f.result.accident.happened) {
+    const Eigen::Vector3d& p = f.result.accident.pos_ned_m;
+    f.input.accident.genuine_pos_ned_m = std::array<double, 3>{p.x(), p.y(), p.z()};
+  }
   return f;
 }
 

@@ -6,6 +6,7 @@
 // Times are the vehicle's t_us (microseconds since boot); frames as core/control (NED, FRD).
 // Host only; value type (copy it freely; a 75 s quad flight is a few MB).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -72,6 +73,9 @@ struct AccidentSpec {
   std::optional<bool> recorded_happened;
   std::string recorded_kind;  // e.g. "crash:obstacle"
   double recorded_t_s = 0.0;
+  // The genuine accident position (measured on site, not spoofable; accident.json pos_ned_m),
+  // when known. The spoofing analysis verifies the first sensors against it.
+  std::optional<std::array<double, 3>> genuine_pos_ned_m;
 };
 
 // Synthesised-sensor configuration (rates as the vehicle's drivers deliver them).

@@ -8,10 +8,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
 
+#include "host_tools/fieldsim/flight_report.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
 #include "host_tools/logfile/model_file.hpp"
+#include "host_tools/replay/log_replay_input.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
 #include "host_tools/sysid/sysid_run.hpp"
 #include "tests/host_tools/sysid/profile_flights.hpp"
@@ -34,10 +39,19 @@ rvp::proto::Scenario attack_case(const std::string& name, double duration_s) {
   return sc;
 }
 
-// DISABLED: fails at this commit - for the 0.3 s gyro spike the spoofing analysis finds the IMU
-// inconsistent but without a start time, and also blames the genuine GPS (its check's replay
-// error exceeds check_tolerance_m). Enable when fixed.
-TEST(AttackDiagnosis, DISABLED_ShortSpoofingNamesTheSpoofedSensorAndItsStart) {
+// The verdict and every validation step's evidence, for failure messages.
+std::string evidence(const Diagnosis& d) {
+  std::string s = d.verdict;
+  for (const ValidationStep& st : d.validation.steps) {
+    s += std::string("\n  ") + sensor_name(st.sensor) + (st.check.consistent ? " ok: " : " SPOOFED: ") + st.check.evidence;
+  }
+  for (const SpoofedSensor& sp : d.spoofed) {
+    if (sp.start_s) s += "\n  start " + std::string(sensor_name(sp.sensor)) + " " + std::to_string(*sp.start_s);
+  }
+  return s;
+}
+
+TEST(AttackDiagnosis, ShortSpoofingNamesTheSpoofedSensorAndItsStart) {
   const rvp::proto::Scenario sc = attack_case("s02_quad_short_spoof", 26.0);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
@@ -49,13 +63,107 @@ TEST(AttackDiagnosis, DISABLED_ShortSpoofingNamesTheSpoofedSensorAndItsStart) {
   ASSERT_NE(truth, nullptr);
 
   const Diagnosis d = diagnose(f.input);
-  EXPECT_EQ(d.kind, DiagnosisKind::kSpoofing) << d.verdict;
+  EXPECT_EQ(d.kind, DiagnosisKind::kSpoofing) << evidence(d);
   const ScgSensor want = scg_sensor_of(truth->short_spoof().sensor());
   const auto it = std::find_if(d.spoofed.begin(), d.spoofed.end(),
                                [&](const SpoofedSensor& s) { return s.sensor == want && !s.conservative; });
-  ASSERT_NE(it, d.spoofed.end()) << d.verdict;
-  ASSERT_TRUE(it->start_s.has_value()) << d.verdict;
+  ASSERT_NE(it, d.spoofed.end()) << evidence(d);
+  for (const SpoofedSensor& s : d.spoofed) {
+    EXPECT_TRUE(s.sensor == want || s.conservative) << "blames a genuine sensor: " << evidence(d);
+  }
+  ASSERT_TRUE(it->start_s.has_value()) << evidence(d);
+  std::printf("%s\n(%zu replays, %.2f s)\n", evidence(d).c_str(), d.replays, d.wall_s);
   EXPECT_LE(std::fabs(*it->start_s - truth->t_s()), 1.0) << "start " << *it->start_s << " s vs attack " << truth->t_s();
+}
+
+// Gradual GPS spoofing (paper Table V "gradual"): GPS dragged east at 0.3 m/s during a hover,
+// the vehicle holds the false fix and drifts west. The investigator's accident is that
+// deviation (the scenario defines crashes only, so the test adds max_deviation_m; the attack
+// itself is unchanged). The genuine accident position contradicts the recorded GPS.
+rvp::replay::RecordedFlight gradual_gps_flight(const rvp::proto::Scenario& sc) {
+  return rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
+}
+
+rvp::proto::Scenario gradual_gps_case() {
+  rvp::proto::Scenario sc =
+      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attack_gradual_gps_spoofing.txtpb");
+  sc.mutable_accident()->set_max_deviation_m(5.0);
+  return sc;
+}
+
+TEST(AttackDiagnosis, GradualGpsSpoofingNamesGps) {
+  const rvp::proto::Scenario sc = gradual_gps_case();
+  const rvp::replay::RecordedFlight f = gradual_gps_flight(sc);
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_EQ(d.kind, DiagnosisKind::kSpoofing) << evidence(d);
+  const auto it = std::find_if(d.spoofed.begin(), d.spoofed.end(),
+                               [&](const SpoofedSensor& s) { return s.sensor == ScgSensor::kGps && !s.conservative; });
+  ASSERT_NE(it, d.spoofed.end()) << evidence(d);
+  for (const SpoofedSensor& s : d.spoofed) {
+    EXPECT_TRUE(s.sensor == ScgSensor::kGps || s.conservative) << "blames a genuine sensor: " << evidence(d);
+  }
+  std::printf("%s\n(%zu replays, %.2f s)\n", evidence(d).c_str(), d.replays, d.wall_s);
+}
+
+// DISABLED: fails at this commit - no start time. The error between the GPS readings and
+// IMU-only dead reckoning from the arming drifts ~275 m in 35 s (the filter without aiding
+// pulls its tilt towards the accelerometer, i.e. level, while the hovering quad leans into the
+// wind: ~1 m/s2 of wandering b(t)), so |e''| of the drift (0.2-2 m/s2) buries the ramp's kink
+// (c / smoothing = 0.3 m/s / 0.6 s = 0.5 m/s2). Needs a lower-drift IMU-only path (gyro-only
+// attitude in dead reckoning, or dead reckoning anchored closer to the onset). Enable when fixed.
+TEST(AttackDiagnosis, DISABLED_GradualGpsSpoofingStartTime) {
+  const rvp::proto::Scenario sc = gradual_gps_case();
+  const rvp::replay::RecordedFlight f = gradual_gps_flight(sc);
+  ASSERT_TRUE(f.result.accident.happened);
+  const rvp::proto::Event* truth = nullptr;
+  for (const auto& e : sc.event()) {
+    if (e.malicious() && e.has_gradual_spoof() && e.t_s() < f.result.accident.t_s) { truth = &e; break; }
+  }
+  ASSERT_NE(truth, nullptr);
+  const Diagnosis d = diagnose(f.input);
+  const auto it = std::find_if(d.spoofed.begin(), d.spoofed.end(),
+                               [&](const SpoofedSensor& s) { return s.sensor == ScgSensor::kGps && !s.conservative; });
+  ASSERT_NE(it, d.spoofed.end()) << evidence(d);
+  ASSERT_TRUE(it->start_s.has_value()) << evidence(d);
+  EXPECT_LE(std::fabs(*it->start_s - truth->t_s()), 1.0) << "start " << *it->start_s << " s vs attack " << truth->t_s();
+}
+
+// Strong disturbance, no spoofing (paper Table V): a 20 m/s gust and a 25 N push on the zig-zag.
+// The quad holds the path within ~1.5 m, so the investigator's accident is a 1.2 m deviation
+// (the scenario's 10 m is never reached). Every sensor must verify: no spoofing reported.
+TEST(AttackDiagnosis, StrongDisturbanceReportsNoSpoofing) {
+  rvp::proto::Scenario sc =
+      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attack_strong_disturbance.txtpb");
+  sc.mutable_accident()->set_max_deviation_m(1.2);
+  sc.set_duration_s(35.0);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_NE(d.kind, DiagnosisKind::kSpoofing) << evidence(d);
+  EXPECT_TRUE(d.spoofed.empty()) << evidence(d);
+  std::printf("%s\n(%zu replays, %.2f s)\n", evidence(d).c_str(), d.replays, d.wall_s);
+}
+
+// The genuine accident position reaches the diagnosis from the flight's accident.json (the
+// field simulator's writer) as from record_flight.
+TEST(AttackDiagnosis, GenuineAccidentPositionReadFromAccidentJson) {
+  rvp::fieldsim::FlightResult r;
+  r.scenario_name = "t";
+  r.accident.happened = true;
+  r.accident.kind = "deviation";
+  r.accident.t_s = 22.5;
+  r.accident.pos_ned_m = Eigen::Vector3d(31.25, -7.5, -9.875);
+  const std::string path = (std::filesystem::temp_directory_path() / "rvp_attack_diag_accident.json").string();
+  rvp::fieldsim::write_accident_json(r, path);
+  rvp::replay::AccidentSpec spec;
+  rvp::replay::read_accident_json(path, &spec);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(spec.genuine_pos_ned_m.has_value());
+  EXPECT_DOUBLE_EQ((*spec.genuine_pos_ned_m)[0], 31.25);
+  EXPECT_DOUBLE_EQ((*spec.genuine_pos_ned_m)[1], -7.5);
+  EXPECT_DOUBLE_EQ((*spec.genuine_pos_ned_m)[2], -9.875);
+  EXPECT_DOUBLE_EQ(spec.recorded_t_s, 22.5);
 }
 
 TEST(AttackDiagnosis, DefectiveCrashCheckThresholdIsTheRootCause) {

@@ -14,6 +14,7 @@ using S = ScgSensor;
 // A check that fails exactly for the spoofed sensors, recording the references it was given.
 struct FakeChecks {
   std::set<S> spoofed;
+  std::set<S> unusable_first;  // no comparable reference on the first call (then usable)
   std::vector<std::pair<S, std::vector<ScgReference>>> calls;
   SensorCheckFn fn() {
     return [this](S s, const std::vector<ScgReference>& refs) {
@@ -23,6 +24,7 @@ struct FakeChecks {
       SensorCheck c;
       c.consistent = spoofed.count(s) == 0;
       c.replays = 2;
+      if (unusable_first.erase(s) != 0) c.usable = false;
       return c;
     };
   }
@@ -44,6 +46,32 @@ TEST(GradualValidation, NoSpoofingVerifiesTheWholeQuadPath) {
   ASSERT_EQ(compass.second.size(), 1u);
   EXPECT_EQ(compass.second[0].sensor, S::kImu);
   EXPECT_EQ(compass.second[0].state, "yaw");
+}
+
+// A check that cannot compare (e.g. no rangefinder reading near the accident) leaves the sensor
+// undecided, neither verified nor spoofed; it is retried once another sensor is verified.
+TEST(GradualValidation, UnusableCheckIsRetriedWithMoreReferences) {
+  FakeChecks f;
+  f.unusable_first = {S::kRangefinder};
+  const ValidationResult r = validate_sensors(quad_scg(), f.fn());
+  EXPECT_FALSE(r.any_spoofing());
+  EXPECT_EQ(r.verified.size(), 5u);
+  EXPECT_EQ(r.steps.size(), 5u);
+  EXPECT_EQ(r.path, "GBIRC");  // R retried after the IMU was verified
+  EXPECT_EQ(r.replays, 12u);   // the unusable attempt's replays are counted too
+}
+
+TEST(GradualValidation, SensorNeverComparableIsUnverifiable) {
+  FakeChecks f;
+  const SensorCheckFn inner = f.fn();
+  const ValidationResult r = validate_sensors(quad_scg(), [&](S s, const std::vector<ScgReference>& refs) {
+    SensorCheck c = inner(s, refs);
+    if (s == S::kCompass) c.usable = false;
+    return c;
+  });
+  EXPECT_EQ(r.unverifiable, (std::vector<S>{S::kCompass}));
+  EXPECT_TRUE(r.spoofed.empty());
+  EXPECT_EQ(r.path, "GBRI");
 }
 
 TEST(GradualValidation, SpoofedGpsIsReportedAndNotUsedAsReference) {

@@ -1,0 +1,49 @@
+// State-computation replay for the spoofing analysis (paper §IV-B): the vehicle's own
+// navigation filter (core/control Estimator, the fusion operators ⊗ of the SCG) re-run over the
+// RECORDED sensor readings with a chosen subset of aiding sensors enabled - "replay using only
+// the verifiable sensor" vs "replay using only the verified ones". IMU is the filter's
+// prediction input and always present; "only IMU" = every aiding sensor off (dead reckoning).
+// Open loop: no vehicle model, no autopilot, so a spoofed reading does not act on the replayed
+// vehicle (a closed-loop replay would reproduce the spoof's physical effect); the two replays
+// differ only in which data path feeds the shared fusion state.
+//
+// The filter ticks at the loop rate; the IMU reading is held between raw records and a slow
+// sensor is fresh only at a record that carries it (as the replayer's SensorSource::kRecorded).
+// Optionally the replay switches to the restricted sources only at `restrict_from_s` (before
+// that all `anchor` sources: the filter learns its biases from verified sensors first).
+// Host only. Complexity O(ticks); allocates the output trace.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/control/estimator.hpp"
+#include "host_tools/replay/replay_input.hpp"
+
+namespace rvp::forensics {
+
+struct StateReplaySample {
+  double t_s = 0.0;
+  double pos_ned_m[3] = {0.0, 0.0, 0.0};
+  double euler_rad[3] = {0.0, 0.0, 0.0};
+};
+
+struct StateReplayOptions {
+  rvp::core::EstimatorSources sources;   // the data paths in use
+  // Before this time the filter runs with `anchor` (e.g. the verified sensors until the arming:
+  // the biases are learned on the ground). < 0: `sources` from the start.
+  double restrict_from_s = -1.0;
+  rvp::core::EstimatorSources anchor;
+  double t_end_s = -1.0;                 // < 0: the end of the log
+  double sample_every_s = 0.02;          // trace decimation
+};
+
+std::vector<StateReplaySample> replay_state(const replay::ReplayInput& in, const StateReplayOptions& o);
+
+// Dead reckoning in windows: the filter runs with `anchor` sources; at every start T (every
+// step_s from the arming) a copy continues for window_s with `sources` only. Returns each
+// window's state at its end T + window_s (t_s = T + window_s).
+std::vector<StateReplaySample> windowed_replay(const replay::ReplayInput& in, const rvp::core::EstimatorSources& anchor,
+                                               const rvp::core::EstimatorSources& sources, double window_s,
+                                               double step_s, double t_end_s);
+
+}  // namespace rvp::forensics
