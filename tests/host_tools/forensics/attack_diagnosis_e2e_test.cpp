@@ -107,10 +107,10 @@ TEST(AttackDiagnosis, GradualGpsSpoofingNamesGps) {
 }
 
 // DISABLED: fails at this commit - no start time. The error between the GPS readings and
-// IMU-only dead reckoning from the arming drifts ~275 m in 35 s (the filter without aiding
-// pulls its tilt towards the accelerometer, i.e. level, while the hovering quad leans into the
-// wind: ~1 m/s2 of wandering b(t)), so |e''| of the drift (0.2-2 m/s2) buries the ramp's kink
-// (c / smoothing = 0.3 m/s / 0.6 s = 0.5 m/s2). Needs a lower-drift IMU-only path (gyro-only
+// IMU-only dead reckoning from the arming drifts ~275 m in 35 s (measured; cause not yet
+// isolated - probably the unaided filter pulling its tilt towards the accelerometer, i.e.
+// level, while the hovering quad leans into the wind), so |e''| of the drift (0.2-2 m/s2)
+// buries the ramp's kink (c / smoothing = 0.3 m/s / 0.6 s = 0.5 m/s2). Needs a lower-drift IMU-only path (gyro-only
 // attitude in dead reckoning, or dead reckoning anchored closer to the onset). Enable when fixed.
 TEST(AttackDiagnosis, DISABLED_GradualGpsSpoofingStartTime) {
   const rvp::proto::Scenario sc = gradual_gps_case();
