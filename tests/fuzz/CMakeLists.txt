@@ -23,3 +23,18 @@ target_link_libraries(scenario_loader_fuzz PRIVATE rvp_proto_host)
 target_include_directories(scenario_loader_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# On-board log images (onboard.rvlog: storage recovery + record decode). Corpus: logs written by
+# `rvplayer fly --model`, e.g. `mkdir corpus && cp ../../../out/demo/*/onboard.rvlog corpus/`
+# (a few KiB each: truncate with `head -c 65536` to keep runs fast).
+add_executable(onboard_log_fuzz onboard_log_fuzz.cpp
+  ${CMAKE_SOURCE_DIR}/storage/crc32.cpp
+  ${CMAKE_SOURCE_DIR}/storage/sector_format.cpp
+  ${CMAKE_SOURCE_DIR}/storage/log_scan.cpp
+  ${CMAKE_SOURCE_DIR}/storage/log_reader.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/logfile/memory_block_device.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/logfile/log_file.cpp)
+target_link_libraries(onboard_log_fuzz PRIVATE rvp_core rvp_proto_host)
+target_include_directories(onboard_log_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(onboard_log_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(onboard_log_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
