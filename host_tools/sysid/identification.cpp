@@ -242,8 +242,8 @@ Columns<kRoverCols> rover_columns(const FitTrace& f, float thr_lag_s, float str_
     const RoverTick& t = ticks[k];
     // Measured body accelerations relative to the rotating frame: v̇_f = f_x + r·v_l, v̇_l = f_y − r·v_f.
     // IMU minus its static bias (measured_derivative.hpp), as in the measured derivative.
-    const double fx = s.accel_mps2[0] - f.measured.accel_bias_body[0];
-    const double fy = s.accel_mps2[1] - f.measured.accel_bias_body[1];
+    const double fx = static_cast<double>(s.accel_mps2[0]) - f.measured.accel_bias_body[0];
+    const double fy = static_cast<double>(s.accel_mps2[1]) - f.measured.accel_bias_body[1];
     const double v_bar = std::max(std::fabs(t.v_f), static_cast<double>(rvp::core::model::kRoverModelMinSpeed_mps));
     cols[k] = {fx + t.r * t.v_l, fy - t.r * t.v_f, t.z_thr, t.v_f, t.v_l,
                t.v_f * t.z_str / v_bar, t.r / v_bar, std::fabs(t.v_f) * t.r};

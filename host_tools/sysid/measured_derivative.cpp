@@ -46,14 +46,14 @@ std::array<double, 3> static_accel_bias(const ProfileTrace& t, size_t* samples) 
   size_t count = 0;
   for (const ProfileSample& s : t.samples) {
     if (s.armed) break;
-    const double speed2 = static_cast<double>(s.est.vel_ned_mps[0]) * s.est.vel_ned_mps[0] +
-                          static_cast<double>(s.est.vel_ned_mps[1]) * s.est.vel_ned_mps[1] +
-                          static_cast<double>(s.est.vel_ned_mps[2]) * s.est.vel_ned_mps[2];
-    const double rate2 = static_cast<double>(s.gyro_radps[0]) * s.gyro_radps[0] +
-                         static_cast<double>(s.gyro_radps[1]) * s.gyro_radps[1] +
-                         static_cast<double>(s.gyro_radps[2]) * s.gyro_radps[2];
+    const double speed2 = static_cast<double>(s.est.vel_ned_mps[0]) * static_cast<double>(s.est.vel_ned_mps[0]) +
+                          static_cast<double>(s.est.vel_ned_mps[1]) * static_cast<double>(s.est.vel_ned_mps[1]) +
+                          static_cast<double>(s.est.vel_ned_mps[2]) * static_cast<double>(s.est.vel_ned_mps[2]);
+    const double rate2 = static_cast<double>(s.gyro_radps[0]) * static_cast<double>(s.gyro_radps[0]) +
+                         static_cast<double>(s.gyro_radps[1]) * static_cast<double>(s.gyro_radps[1]) +
+                         static_cast<double>(s.gyro_radps[2]) * static_cast<double>(s.gyro_radps[2]);
     if (speed2 > kMaxStaticSpeed_mps * kMaxStaticSpeed_mps || rate2 > kMaxStaticRate_radps * kMaxStaticRate_radps) continue;
-    for (int i = 0; i < 3; ++i) sum[i] += s.accel_mps2[i];
+    for (int i = 0; i < 3; ++i) sum[i] += static_cast<double>(s.accel_mps2[i]);
     ++count;
   }
   if (samples != nullptr) *samples = count;
@@ -70,8 +70,8 @@ int default_filter_width(rvp::proto::VehicleType v) { return v == rvp::proto::VE
 
 std::array<double, 3> imu_accel_ned(const ProfileSample& s, rvp::proto::VehicleType v,
                                     const std::array<double, 3>& bias_body) {
-  const double fx = s.accel_mps2[0] - bias_body[0], fy = s.accel_mps2[1] - bias_body[1],
-               fz = s.accel_mps2[2] - bias_body[2];
+  const double fx = static_cast<double>(s.accel_mps2[0]) - bias_body[0], fy = static_cast<double>(s.accel_mps2[1]) - bias_body[1],
+               fz = static_cast<double>(s.accel_mps2[2]) - bias_body[2];
   const double cy = std::cos(s.est.euler_rad[2]), sy = std::sin(s.est.euler_rad[2]);
   if (v == rvp::proto::VEHICLE_ROVER) return {cy * fx - sy * fy, sy * fx + cy * fy, 0.0};
   const double cr = std::cos(s.est.euler_rad[0]), sr = std::sin(s.est.euler_rad[0]);
