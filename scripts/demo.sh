@@ -1,13 +1,14 @@
 #!/bin/sh
 # The main job, end to end: build the x86-64, Cortex-A7 and Cortex-M4F targets from one tree and
 # prove that core/'s model arithmetic is bit-identical on all three; then identify the vehicle
-# models from profile flights, fly a verified attack case of the suite with the on-board logger,
-# diagnose the accident from the log alone and print the verdict and the report's path.
+# models from profile flights, fly verified attack cases of the suite with the on-board logger,
+# diagnose each accident from the log alone and print the verdict and the report's path.
 # The motivating example (scenarios/motivating_example.txtpb) does not crash reliably with the
-# current autopilot yet (scenarios/attacks/README.md); until it does, the case flown is
-# DEMO_CASE (default: the rover's defective blocked check, a what-if search over the log).
+# current autopilot yet (scenarios/attacks/README.md); until it does, the cases flown are
+# DEMO_CASES (default: the rover's defective blocked check - the what-if search over events and
+# thresholds - and the quad's split-second gyro spoof - the spoofing analysis along the SCG).
 #
-# usage: scripts/demo.sh            (DEMO_CASE=s02_quad_short_spoof scripts/demo.sh for spoofing)
+# usage: scripts/demo.sh            (DEMO_CASES=c01_rover_crash_check scripts/demo.sh for one)
 set -eu
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
@@ -21,18 +22,21 @@ tests/cross/compare_outputs.sh build/host/tests/cross/golden_vectors \
 
 RVPLAYER=build/host/host_tools/cli/rvplayer
 OUT=${DEMO_OUT:-out/demo}
-CASE=${DEMO_CASE:-c01_rover_crash_check}
-SCENARIO=scenarios/attacks/$CASE.txtpb
+CASES=${DEMO_CASES:-${DEMO_CASE:-c01_rover_crash_check s02_quad_short_spoof}}
 mkdir -p "$OUT"
-case "$CASE" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac
 echo
-if [ ! -f "$OUT/models/$VEHICLE.model" ]; then
+if [ ! -f "$OUT/models/quad.model" ] || [ ! -f "$OUT/models/rover.model" ]; then
   echo "== system identification: profile flights -> $OUT/models/{quad,rover}.model"
   scripts/make_models.sh "$RVPLAYER" "$OUT/models" > "$OUT.models.log" 2>&1 || { cat "$OUT.models.log"; exit 1; }
 fi
-echo "== fly $SCENARIO with the on-board logger"
-"$RVPLAYER" fly "$SCENARIO" --model "$OUT/models/$VEHICLE.model" --quiet --out "$OUT/$CASE"
-echo "== diagnose $OUT/$CASE/onboard.rvlog"
-"$RVPLAYER" diagnose "$OUT/$CASE/onboard.rvlog" --model "$OUT/models/$VEHICLE.model" --scenario "$SCENARIO" \
-  --out "$OUT/$CASE/diag"
-echo "open $OUT/$CASE/diag/report.html"
+for CASE in $CASES; do
+  SCENARIO=scenarios/attacks/$CASE.txtpb
+  case "$CASE" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac
+  echo
+  echo "== fly $SCENARIO with the on-board logger"
+  "$RVPLAYER" fly "$SCENARIO" --model "$OUT/models/$VEHICLE.model" --quiet --out "$OUT/$CASE"
+  echo "== diagnose $OUT/$CASE/onboard.rvlog"
+  "$RVPLAYER" diagnose "$OUT/$CASE/onboard.rvlog" --model "$OUT/models/$VEHICLE.model" --scenario "$SCENARIO" \
+    --out "$OUT/$CASE/diag"
+  echo "open $OUT/$CASE/diag/report.html"
+done
