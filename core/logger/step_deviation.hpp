@@ -68,7 +68,7 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
 //   anchor:   s^(t_a) = s(t_a)                        at every record the replayer learns from
 //   advance:  s^(t)   = step(s^(t-1), z(t)) + dt * [0, d_held, 0, d_held]    (explicit Euler,
 //             the replayer's VirtualVehicle::step in the same operation order)
-//   E^i(t)    = |s^i(t) - s^i(t)|  (yaw wrapped; rover: states its model does not use are 0)
+//   E^i(t)    = |s^(t)_i - s(t)_i|  (shadow minus measured; yaw wrapped; rover: states its model does not use are 0)
 //
 // WHY NOT THE ONE-STEP DEVIATION (the definition before): |s(t) - step(s(t-1))| is dominated by
 // per-tick estimator / gyro noise (velocity differences at 400 Hz), and E_max = Q3 + 1.5 IQR of
