@@ -14,6 +14,43 @@ void flatten(const VehicleState& s, float out[kStepStateCount]) noexcept {
   }
 }
 
+// The model's explicit Euler step plus the held disturbance's share of the velocity and rate
+// increments: the replayer's VirtualVehicle::step in the same operation order.
+VehicleState euler_step(const VehicleState& s, const VehicleState& deriv_m, const HeldDisturbance& held,
+                        float dt_s) noexcept {
+  VehicleState n{};
+  for (int i = 0; i < 3; ++i) {
+    n.pos_ned_m[i] = s.pos_ned_m[i] + dt_s * deriv_m.pos_ned_m[i];
+    n.vel_ned_mps[i] = s.vel_ned_mps[i] + dt_s * deriv_m.vel_ned_mps[i];
+    n.euler_rad[i] = s.euler_rad[i] + dt_s * deriv_m.euler_rad[i];
+    n.rates_body_radps[i] = s.rates_body_radps[i] + dt_s * deriv_m.rates_body_radps[i];
+    n.vel_ned_mps[i] += dt_s * held.lin_accel_ned_mps2[i];
+    n.rates_body_radps[i] += dt_s * held.ang_accel_body_radps2[i];
+  }
+  return n;
+}
+
+// |measured - predicted| per state (yaw wrapped across +-pi); 0 for states the rover's model
+// does not use.
+void state_deviation(model::ModelVehicle vehicle, const VehicleState& now, const VehicleState& pred,
+                     float e[kStepStateCount]) noexcept {
+  float measured[kStepStateCount];
+  float predicted[kStepStateCount];
+  flatten(now, measured);
+  flatten(pred, predicted);
+  for (uint32_t i = 0; i < kStepStateCount; ++i) {
+    e[i] = math::fabs(measured[i] - predicted[i]);
+  }
+  e[8] = math::fabs(math::wrap_pi(measured[8] - predicted[8]));
+  if (vehicle == model::ModelVehicle::kRover) {
+    for (uint32_t i = 0; i < kStepStateCount; ++i) {
+      if (!model::model_uses_state(vehicle, static_cast<int>(i))) {
+        e[i] = 0.0f;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 HeldDisturbance step_disturbance(model::ModelVehicle vehicle, const VehicleState& prev, const VehicleState& deriv_m,
@@ -37,45 +74,12 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
                              float rate_hz) noexcept {
   StepDeviation out{};
   out.d = step_disturbance(vehicle, prev, deriv_m, now, rate_hz);
-  VehicleState pred{};
-  for (int i = 0; i < 3; ++i) {
-    // The model's Euler step, then the held disturbance's share of the velocity and rate
-    // increments — the replayer's VirtualVehicle::step in the same operation order.
-    pred.pos_ned_m[i] = prev.pos_ned_m[i] + dt_s * deriv_m.pos_ned_m[i];
-    pred.vel_ned_mps[i] = prev.vel_ned_mps[i] + dt_s * deriv_m.vel_ned_mps[i];
-    pred.euler_rad[i] = prev.euler_rad[i] + dt_s * deriv_m.euler_rad[i];
-    pred.rates_body_radps[i] = prev.rates_body_radps[i] + dt_s * deriv_m.rates_body_radps[i];
-    pred.vel_ned_mps[i] += dt_s * held.lin_accel_ned_mps2[i];
-    pred.rates_body_radps[i] += dt_s * held.ang_accel_body_radps2[i];
-  }
-  float measured[kStepStateCount];
-  float predicted[kStepStateCount];
-  flatten(now, measured);
-  flatten(pred, predicted);
-  for (uint32_t i = 0; i < kStepStateCount; ++i) {
-    out.e[i] = math::fabs(measured[i] - predicted[i]);
-  }
-  out.e[8] = math::fabs(math::wrap_pi(measured[8] - predicted[8]));  // yaw across +-pi
-  if (vehicle == model::ModelVehicle::kRover) {
-    for (uint32_t i = 0; i < kStepStateCount; ++i) {
-      if (!model::model_uses_state(vehicle, static_cast<int>(i))) {
-        out.e[i] = 0.0f;
-      }
-    }
-  }
+  state_deviation(vehicle, now, euler_step(prev, deriv_m, held, dt_s), out.e);
   return out;
 }
 
 void ShadowPrediction::advance(const VehicleState& deriv_m, const HeldDisturbance& held, float dt_s) noexcept {
-  VehicleState n{};
-  for (int i = 0; i < 3; ++i) {
-    n.pos_ned_m[i] = shadow_.pos_ned_m[i] + dt_s * deriv_m.pos_ned_m[i];
-    n.vel_ned_mps[i] = shadow_.vel_ned_mps[i] + dt_s * deriv_m.vel_ned_mps[i];
-    n.euler_rad[i] = shadow_.euler_rad[i] + dt_s * deriv_m.euler_rad[i];
-    n.rates_body_radps[i] = shadow_.rates_body_radps[i] + dt_s * deriv_m.rates_body_radps[i];
-    n.vel_ned_mps[i] += dt_s * held.lin_accel_ned_mps2[i];
-    n.rates_body_radps[i] += dt_s * held.ang_accel_body_radps2[i];
-  }
+  VehicleState n = euler_step(shadow_, deriv_m, held, dt_s);
   n.euler_rad[2] = math::wrap_pi(n.euler_rad[2]);
   if (vehicle_ == model::ModelVehicle::kRover) {  // planar, as the replayer's rover
     n.vel_ned_mps[2] = 0.0f;
@@ -87,21 +91,7 @@ void ShadowPrediction::advance(const VehicleState& deriv_m, const HeldDisturbanc
 }
 
 void ShadowPrediction::deviation(const VehicleState& now, float* e) const noexcept {
-  float measured[kStepStateCount];
-  float predicted[kStepStateCount];
-  flatten(now, measured);
-  flatten(shadow_, predicted);
-  for (uint32_t i = 0; i < kStepStateCount; ++i) {
-    e[i] = math::fabs(measured[i] - predicted[i]);
-  }
-  e[8] = math::fabs(math::wrap_pi(measured[8] - predicted[8]));
-  if (vehicle_ == model::ModelVehicle::kRover) {
-    for (uint32_t i = 0; i < kStepStateCount; ++i) {
-      if (!model::model_uses_state(vehicle_, static_cast<int>(i))) {
-        e[i] = 0.0f;
-      }
-    }
-  }
+  state_deviation(vehicle_, now, shadow_, e);
 }
 
 }  // namespace rvp::core
