@@ -1,5 +1,7 @@
 #include "host_tools/forensics/state_replay.hpp"
 
+#include "host_tools/replay/recorded_sensors.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -31,20 +33,9 @@ Frames frames_of(const replay::ReplayInput& in, double t_end_s) {
   for (const replay::ReplayEvent& e : in.events) {
     if (e.kind == replay::ReplayEventKind::kArm && e.value > 0.5f) { arm_us = e.t_us; break; }
   }
-  size_t next = 0;
-  replay::RawSensorSample held;
+  replay::RecordedSensors recorded(in.raw_sensors);
   for (uint64_t t = out.t0_us; t <= end_us; t += period_us) {
-    bool fresh = false;
-    while (next < in.raw_sensors.size() && in.raw_sensors[next].t_us <= t) {
-      held = in.raw_sensors[next++];
-      fresh = true;
-    }
-    SensorFrame f = held.frame;
-    f.t_us = t;
-    f.gps.fresh = fresh && held.has_gps && held.frame.gps.fresh;
-    f.baro.fresh = fresh && held.has_baro && held.frame.baro.fresh;
-    f.mag.fresh = fresh && held.has_mag && held.frame.mag.fresh;
-    f.range.fresh = fresh && held.has_range && held.frame.range.fresh;
+    const SensorFrame& f = recorded.at(t);
     if (arm_us != ~0ull && t >= arm_us && out.arm_tick == ~0ull) out.arm_tick = out.f.size();
     out.f.push_back(f);
   }

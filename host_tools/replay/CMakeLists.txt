@@ -3,6 +3,7 @@
 add_library(rvp_replay STATIC
   replay_event.cpp
   replay_policy.cpp
+  recorded_sensors.cpp
   sensor_synthesiser.cpp
   virtual_vehicle.cpp
   controller_variant.cpp

@@ -17,8 +17,7 @@ std::vector<ReplayOutcome> replay_all(const ReplayInput& input, const std::vecto
   std::map<int, std::vector<SyncCorrection>> corrections;
   if (options.corrections == nullptr) {
     for (const ReplayPolicy& p : policies) {
-      const bool by_correction = p.state_sync && p.sync_every >= 1 && p.sync_source == SyncSource::kCorrection;
-      if (by_correction && corrections.count(p.sync_every) == 0) {
+      if (syncs_by_correction(p) && p.sync_every >= 1 && corrections.count(p.sync_every) == 0) {
         corrections[p.sync_every] = vanilla_corrections(input, p.sync_every, options);
       }
     }
@@ -32,7 +31,7 @@ std::vector<ReplayOutcome> replay_all(const ReplayInput& input, const std::vecto
       if (i >= policies.size()) return;
       try {
         const auto c = corrections.find(policies[i].sync_every);
-        if (c == corrections.end()) {
+        if (!syncs_by_correction(policies[i]) || c == corrections.end()) {
           out[i] = replay(input, policies[i], options);
         } else {
           ReplayOptions with = options;

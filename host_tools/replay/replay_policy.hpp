@@ -63,6 +63,11 @@ struct ReplayPolicy {
   bool operator!=(const ReplayPolicy& o) const { return !(*this == o); }
 };
 
+// The policy synchronises by the vanilla replay's corrections (needs them: vanilla_corrections).
+inline bool syncs_by_correction(const ReplayPolicy& p) {
+  return p.state_sync && p.sync_source == SyncSource::kCorrection;
+}
+
 // Canonical one-line text, e.g. "vanilla" or
 // "disable=[1,3] no-disturbance sensors{gps=recorded} threshold{FS_CRASH_ANGLE=45} sync=off".
 std::string to_string(const ReplayPolicy& p);

@@ -11,6 +11,7 @@
 #include "host_tools/fieldsim/planned_path.hpp"
 #include "host_tools/fieldsim/truth_state.hpp"
 #include "host_tools/replay/controller_variant.hpp"
+#include "host_tools/replay/recorded_sensors.hpp"
 #include "host_tools/replay/sensor_synthesiser.hpp"
 #include "host_tools/replay/virtual_vehicle.hpp"
 
@@ -74,9 +75,9 @@ class ReplayRun {
         path_(in.accident.planned_mission),
         detector_(in.accident.definition, path_, static_cast<double>(in.boot.loop_rate_hz)),
         variant_(make_controller_variant(p.controller_variant)),
-        by_correction_(p.sync_source == SyncSource::kCorrection) {
+        by_correction_(syncs_by_correction(p)),
+        recorded_(in.raw_sensors) {
     schedule_events();
-    held_raw_.frame.imu.accel_body_mps2[2] = -rvp::core::model::kGravityMps2;
     recorded_t_end_us_ = in.accident.recorded_happened.value_or(false)
                              ? static_cast<uint64_t>(std::llround(in.accident.recorded_t_s * 1e6))
                              : in.t_end_us;
@@ -119,9 +120,7 @@ class ReplayRun {
   uint64_t state_count_ = 0;
   size_t next_dist_ = 0;
   DisturbanceSample zero_dist_{};
-  size_t next_raw_ = 0;
-  RawSensorSample held_raw_{};
-  bool raw_fresh_ = false;
+  RecordedSensors recorded_;
   bool synced_now_ = false;
   uint64_t recorded_t_end_us_ = 0;
   TraceErrorAccumulator pre_acc_;
@@ -239,12 +238,7 @@ const DisturbanceSample& ReplayRun::disturbance(uint64_t t_us) {
 
 rvp::core::SensorFrame ReplayRun::sensors(uint64_t tick, uint64_t t_us) {
   rvp::core::SensorFrame f = synth_.synthesise(tick, t_us, vehicle_.state(), vehicle_.accel_ned_mps2());
-  raw_fresh_ = false;
-  while (next_raw_ < in_.raw_sensors.size() && in_.raw_sensors[next_raw_].t_us <= t_us) {
-    held_raw_ = in_.raw_sensors[next_raw_++];
-    raw_fresh_ = held_raw_.t_us == t_us;
-  }
-  const rvp::core::SensorFrame& r = held_raw_.frame;
+  const rvp::core::SensorFrame& r = recorded_.at(t_us);
   const SensorSources& src = p_.sensors;
   using S = SensorSource;
   if (src.imu == S::kRecorded) f.imu = r.imu;
@@ -252,29 +246,17 @@ rvp::core::SensorFrame ReplayRun::sensors(uint64_t tick, uint64_t t_us) {
     f.imu = rvp::core::ImuSample{};
     f.imu.accel_body_mps2[2] = -rvp::core::model::kGravityMps2;
   }
-  if (src.gps == S::kRecorded) {
-    f.gps = r.gps;
-    f.gps.fresh = raw_fresh_ && held_raw_.has_gps && r.gps.fresh;
-  }
+  if (src.gps == S::kRecorded) f.gps = r.gps;
   if (src.gps == S::kOff) {
     f.gps.fresh = false;
     f.gps.has_fix = false;
     f.gps.num_sats = 0;
   }
-  if (src.baro == S::kRecorded) {
-    f.baro = r.baro;
-    f.baro.fresh = raw_fresh_ && held_raw_.has_baro && r.baro.fresh;
-  }
+  if (src.baro == S::kRecorded) f.baro = r.baro;
   if (src.baro == S::kOff) f.baro.fresh = false;
-  if (src.mag == S::kRecorded) {
-    f.mag = r.mag;
-    f.mag.fresh = raw_fresh_ && held_raw_.has_mag && r.mag.fresh;
-  }
+  if (src.mag == S::kRecorded) f.mag = r.mag;
   if (src.mag == S::kOff) f.mag.fresh = false;
-  if (src.rangefinder == S::kRecorded) {
-    f.range = r.range;
-    f.range.fresh = raw_fresh_ && held_raw_.has_range && r.range.fresh;
-  }
+  if (src.rangefinder == S::kRecorded) f.range = r.range;
   if (src.rangefinder == S::kOff) {
     f.range.fresh = false;
     f.range.healthy = false;
@@ -358,8 +340,7 @@ ReplayOutcome ReplayRun::run() {
 ReplayOutcome replay(const ReplayInput& input, const ReplayPolicy& policy, const ReplayOptions& options) {
   if (input.boot.loop_rate_hz == 0) throw std::invalid_argument("replay input: loop rate 0");
   if (policy.sync_every < 1) throw std::invalid_argument("replay policy: sync_every must be >= 1");
-  const bool by_correction = policy.state_sync && policy.sync_source == SyncSource::kCorrection;
-  if (by_correction && options.corrections == nullptr) {
+  if (syncs_by_correction(policy) && options.corrections == nullptr) {
     const std::vector<SyncCorrection> c = vanilla_corrections(input, policy.sync_every, options);
     ReplayOptions with = options;
     with.corrections = &c;
