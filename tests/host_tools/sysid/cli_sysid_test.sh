@@ -46,24 +46,23 @@ grep -v '^wrote ' "$WORK/profile_bin.txt" > "$WORK/profile_bin.metrics"
 grep -v '^wrote ' "$WORK/profile_txt.txt" > "$WORK/profile_txt.metrics"
 cmp -s "$WORK/profile_bin.metrics" "$WORK/profile_txt.metrics" || fail "binary and text model give different profile reports"
 
-# A corrupt profile: a number replaced by garbage in the middle of the file.
+# expect_rejected NAME DIR EXPECTED_ERROR_TEXT: sysid on DIR exits 1, says EXPECTED_ERROR_TEXT on
+# stderr and writes no model.
+expect_rejected() {
+  set +e
+  "$RVP" sysid --vehicle rover "$2" --out "$WORK/$1.model" --quiet 2> "$WORK/$1.err" >/dev/null
+  rc=$?
+  set -e
+  [ "$rc" -eq 1 ] || fail "$1 profile: exit status $rc, expected 1"
+  grep -q "$3" "$WORK/$1.err" || fail "$1 profile: error lacks '$3': $(cat "$WORK/$1.err")"
+  [ ! -e "$WORK/$1.model" ] || fail "$1 profile: a model was written"
+}
+# A corrupt profile: a number replaced by garbage in the middle of the file; the error names it.
 mkdir -p "$WORK/corrupt"
 awk 'NR == 400 { sub(/[0-9.-]+,/, "x1y,") } { print }' "$WORK/steps1/profile.csv" > "$WORK/corrupt/profile.csv"
-set +e
-"$RVP" sysid --vehicle rover "$WORK/corrupt" --out "$WORK/c/rover.model" --quiet 2> "$WORK/corrupt.err" >/dev/null
-rc=$?
-set -e
-[ "$rc" -eq 1 ] || fail "corrupt profile: exit status $rc, expected 1"
-grep -q "corrupt/profile.csv" "$WORK/corrupt.err" || fail "corrupt profile: error does not name the file: $(cat "$WORK/corrupt.err")"
-[ ! -e "$WORK/c/rover.model" ] || fail "corrupt profile: a model was written"
+expect_rejected corrupt "$WORK/corrupt" "corrupt/profile.csv"
 # A too-short profile: the header lines and the first 100 ticks (2 s, disarmed) of a good one.
 mkdir -p "$WORK/short"
 head -n 102 "$WORK/steps1/profile.csv" > "$WORK/short/profile.csv"
-set +e
-"$RVP" sysid --vehicle rover "$WORK/short" --out "$WORK/s/rover.model" --quiet 2> "$WORK/short.err" >/dev/null
-rc=$?
-set -e
-[ "$rc" -eq 1 ] || fail "too-short profile: exit status $rc, expected 1"
-grep -q "profile too short" "$WORK/short.err" || fail "too-short profile: unclear error: $(cat "$WORK/short.err")"
-[ ! -e "$WORK/s/rover.model" ] || fail "too-short profile: a model was written"
+expect_rejected too-short "$WORK/short" "profile too short"
 echo "cli_sysid_test: ok"
