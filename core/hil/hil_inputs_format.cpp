@@ -15,7 +15,7 @@ constexpr uint32_t kModelEmaxOffset = kModelRoverOffset + 4u * model::RoverCoeff
 constexpr uint32_t kModelDigestOffset = kModelEmaxOffset + 4u * kLoggedStateCount;
 constexpr uint32_t kModelIdOffset = kModelDigestOffset + 8u;
 constexpr uint32_t kModelEntryBytes = kModelIdOffset + pb::kModelIdChars;
-static_assert(kModelEntryBytes == 164, "hil_inputs.bin v1 model entry (host_tools/fieldsim/SPEC.md)");
+static_assert(kModelEntryBytes == 168, "hil_inputs.bin v1 model entry (host_tools/fieldsim/SPEC.md)");
 constexpr uint32_t kLoggerEntryBytes = 16;
 constexpr uint32_t kMediumEntryBytes = 36;
 constexpr uint32_t kEntryHeadBytes = 4;

@@ -7,7 +7,7 @@ namespace rvp::core::model {
 
 std::array<float, RoverCoefficients::kCount> RoverCoefficients::to_array() const noexcept {
   return {throttle_accel_mps2, drag_per_s,       lateral_damping_per_s,    steer_yaw_accel_radps2,
-          yaw_damping_mps2,    understeer_damping_per_m, throttle_lag_s, steer_lag_s};
+          yaw_damping_mps2,    understeer_damping_per_m, damping_fade_m3ps2, throttle_lag_s, steer_lag_s};
 }
 
 RoverCoefficients RoverCoefficients::from_array(const std::array<float, kCount>& a) noexcept {
@@ -18,8 +18,9 @@ RoverCoefficients RoverCoefficients::from_array(const std::array<float, kCount>&
   c.steer_yaw_accel_radps2 = a[3];
   c.yaw_damping_mps2 = a[4];
   c.understeer_damping_per_m = a[5];
-  c.throttle_lag_s = a[6];
-  c.steer_lag_s = a[7];
+  c.damping_fade_m3ps2 = a[6];
+  c.throttle_lag_s = a[7];
+  c.steer_lag_s = a[8];
   return c;
 }
 
@@ -30,11 +31,23 @@ RoverBodyVelocity rover_body_velocity(const VehicleState& s) noexcept {
   return {vn * cy + ve * sy, ve * cy - vn * sy};
 }
 
+float rover_speed_bar(float forward_mps) noexcept {
+  return math::sqrt(forward_mps * forward_mps + kRoverModelMinSpeed_mps * kRoverModelMinSpeed_mps);
+}
+
 float rover_yaw_accel(const RoverCoefficients& c, float forward_mps, float steering, float r_radps) noexcept {
   const float speed = math::fabs(forward_mps);
-  const float v_bar = speed > kRoverModelMinSpeed_mps ? speed : kRoverModelMinSpeed_mps;
+  const float v_bar = rover_speed_bar(forward_mps);
+  const float kappa = r_radps / v_bar;
+  // The fade's κ² is held at c_r / (3·|c_s|), where the cubic's slope cancels the damping's: beyond
+  // it the term grows only linearly, so it can neither turn the damping into excitation nor make
+  // it stiffer than 4/3·c_r (a skidding or spinning rover has any κ).
+  const float fade_abs = math::fabs(c.damping_fade_m3ps2);
+  float kappa_sq = kappa * kappa;
+  if (3.0f * fade_abs * kappa_sq > c.yaw_damping_mps2) kappa_sq = c.yaw_damping_mps2 / (3.0f * fade_abs);
+  if (kappa_sq < 0.0f) kappa_sq = 0.0f;  // c_r < 0: no fade
   return (c.steer_yaw_accel_radps2 * forward_mps * steering - c.yaw_damping_mps2 * r_radps) / v_bar -
-         c.understeer_damping_per_m * speed * r_radps;
+         c.understeer_damping_per_m * speed * r_radps + c.damping_fade_m3ps2 * kappa * kappa_sq;
 }
 
 VehicleState rover_derivative(const RoverCoefficients& c, const VehicleState& s,

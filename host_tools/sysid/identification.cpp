@@ -35,6 +35,19 @@ void smooth_columns(Columns<N>& cols, int width) {
   }
 }
 
+// The columns of a differenced target (angular accelerations) also get the averaging the centred
+// difference applies to a derivative (signal_filter.hpp centred_difference_response), so that
+// they are filtered exactly as their target.
+template <size_t N>
+void difference_response_columns(Columns<N>& cols, size_t first, size_t last) {
+  std::vector<double> c(cols.size());
+  for (size_t j = first; j <= last; ++j) {
+    for (size_t k = 0; k < cols.size(); ++k) c[k] = cols[k][j];
+    const std::vector<double> s = centred_difference_response(c);
+    for (size_t k = 0; k < cols.size(); ++k) cols[k][j] = s[k];
+  }
+}
+
 // Coarse grid over [0, max], then a fine grid around the best; ties keep the smaller lag.
 double search_lag(double max_s, double coarse_s, const std::function<double(double)>& cost,
                   std::vector<std::pair<double, double>>* scan) {
@@ -102,6 +115,8 @@ Columns<kQuadCols> quad_columns(const FitTrace& f, float tau_s) {
     c[9] = r1.sum_roll;  c[10] = r1.sum_pitch; c[11] = r1.sum_yaw;
   }
   smooth_columns(cols, f.measured.filter_width);
+  difference_response_columns(cols, 6, 11);
+  difference_response_columns(cols, 15, 17);
   return cols;
 }
 
@@ -231,8 +246,10 @@ std::vector<RoverTick> rover_ticks(const FitTrace& f, float thr_lag_s, float str
 }
 
 // Body-frame columns (smoothed): forward target, lateral target, throttle, v_f, v_l, and the yaw
-// equation's regressors v_f·steer/v̄, r/v̄, |v_f|·r (rover_model.hpp).
-constexpr size_t kRoverCols = 8;
+// equation's regressors v_f·steer/v̄, r/v̄, |v_f|·r, κ³ (rover_model.hpp; the fade's hold on κ² is
+// left out of the regression: fitted only where it does not act, which the profile drives' κ
+// satisfy).
+constexpr size_t kRoverCols = 9;
 
 Columns<kRoverCols> rover_columns(const FitTrace& f, float thr_lag_s, float str_lag_s) {
   const std::vector<RoverTick> ticks = rover_ticks(f, thr_lag_s, str_lag_s);
@@ -244,11 +261,13 @@ Columns<kRoverCols> rover_columns(const FitTrace& f, float thr_lag_s, float str_
     // IMU minus its static bias (measured_derivative.hpp), as in the measured derivative.
     const double fx = static_cast<double>(s.accel_mps2[0]) - f.measured.accel_bias_body[0];
     const double fy = static_cast<double>(s.accel_mps2[1]) - f.measured.accel_bias_body[1];
-    const double v_bar = std::max(std::fabs(t.v_f), static_cast<double>(rvp::core::model::kRoverModelMinSpeed_mps));
+    const double v_bar = static_cast<double>(rvp::core::model::rover_speed_bar(static_cast<float>(t.v_f)));
+    const double kappa = t.r / v_bar;
     cols[k] = {fx + t.r * t.v_l, fy - t.r * t.v_f, t.z_thr, t.v_f, t.v_l,
-               t.v_f * t.z_str / v_bar, t.r / v_bar, std::fabs(t.v_f) * t.r};
+               t.v_f * t.z_str / v_bar, t.r / v_bar, std::fabs(t.v_f) * t.r, kappa * kappa * kappa};
   }
   smooth_columns(cols, f.measured.filter_width);
+  difference_response_columns(cols, 5, 8);
   return cols;
 }
 
@@ -257,7 +276,7 @@ struct RoverFit {
 };
 
 RoverFit fit_rover(const std::vector<FitTrace>& fit, double thr_lag, double str_lag) {
-  LeastSquares fwd(2, 1), lat(1, 1), yaw(3, 1);
+  LeastSquares fwd(2, 1), lat(1, 1), yaw(4, 1);
   for (const FitTrace& f : fit) {
     const Columns<kRoverCols> cols = rover_columns(f, static_cast<float>(thr_lag), static_cast<float>(str_lag));
     for (size_t k = 0; k < cols.size(); ++k) {
@@ -272,14 +291,14 @@ RoverFit fit_rover(const std::vector<FitTrace>& fit, double thr_lag, double str_
       if (c[3] <= static_cast<double>(rvp::core::model::kRoverModelMinSpeed_mps)) continue;
       const double rf[2] = {c[2], -c[3]};
       const double rl[1] = {-c[4]};
-      const double ry[3] = {c[5], -c[6], -c[7]};
+      const double ry[4] = {c[5], -c[6], -c[7], c[8]};
       fwd.add_row(0, rf, c[0]);
       lat.add_row(0, rl, c[1]);
       yaw.add_row(0, ry, f.measured.d[k][11]);
     }
   }
   return {fwd.solve({"throttle_accel_mps2", "drag_per_s"}), lat.solve({"lateral_damping_per_s"}),
-          yaw.solve({"steer_yaw_accel_radps2", "yaw_damping_mps2", "understeer_damping_per_m"})};
+          yaw.solve({"steer_yaw_accel_radps2", "yaw_damping_mps2", "understeer_damping_per_m", "damping_fade_m3ps2"})};
 }
 
 IdentifiedModel identify_rover(const std::vector<FitTrace>& fit, IdentificationReport* rep) {
@@ -306,6 +325,7 @@ IdentifiedModel identify_rover(const std::vector<FitTrace>& fit, IdentificationR
   c.steer_yaw_accel_radps2 = static_cast<float>(r.yaw.x[0]);
   c.yaw_damping_mps2 = static_cast<float>(r.yaw.x[1]);
   c.understeer_damping_per_m = static_cast<float>(r.yaw.x[2]);
+  c.damping_fade_m3ps2 = static_cast<float>(r.yaw.x[3]);
   c.throttle_lag_s = static_cast<float>(thr_lag);
   c.steer_lag_s = static_cast<float>(str_lag);
   return m;

@@ -12,8 +12,10 @@
 //         if clamped); stage 2, attitude: roll and pitch stacked with a shared rate damping, yaw
 //         alone, on the thrust curve of stage 1. One motor lag for all four motors.
 //   rover: forward (f_x + r·v_l on throttle and −v_f, throttle lag), lateral (f_y − r·v_f on
-//         −v_l, c_l bounded below by 0), yaw (ṙ on v_f·steering/v̄, −r/v̄ and −|v_f|·r,
+//         −v_l, c_l bounded below by 0), yaw (ṙ on v_f·steering/v̄, −r/v̄, −|v_f|·r and κ³,
 //         steering lag).
+// Regressors of a differenced target (angular accelerations) also pass through the centred
+// difference's response (signal_filter.hpp), as the model side does in model_evaluation.
 // Deterministic: fixed grids, fixed row order, QR; identical traces give identical bits.
 // Complexity O(lag candidates · samples) / Allocates per trace / any thread.
 #pragma once

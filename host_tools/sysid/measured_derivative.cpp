@@ -92,6 +92,18 @@ std::vector<StateArray> smooth_states(const std::vector<StateArray>& x, int widt
   return y;
 }
 
+bool is_differenced_state(int i) { return i < 3 || i > 5; }
+
+std::vector<StateArray> smooth_like_measured(const std::vector<StateArray>& model, int width) {
+  std::vector<StateArray> y = smooth_states(model, width);
+  for (int i = 0; i < 12; ++i) {
+    if (!is_differenced_state(i)) continue;
+    const std::vector<double> c = centred_difference_response(column(y, i));
+    for (size_t k = 0; k < y.size(); ++k) y[k][static_cast<size_t>(i)] = c[k];
+  }
+  return y;
+}
+
 MeasuredDerivative measure_derivative(const ProfileTrace& t) {
   MeasuredDerivative m;
   const bool quad = t.vehicle == rvp::proto::VEHICLE_QUAD;
@@ -119,8 +131,7 @@ MeasuredDerivative measure_derivative(const ProfileTrace& t) {
   m.d.assign(n, StateArray{});
   for (int i = 0; i < 12; ++i) {
     const std::vector<double> c = column(f, i);
-    const bool is_accel = i >= 3 && i <= 5;
-    const std::vector<double> d = is_accel ? c : centred_difference(c, dt);
+    const std::vector<double> d = is_differenced_state(i) ? centred_difference(c, dt) : c;
     for (size_t k = 0; k < n; ++k) m.d[k][static_cast<size_t>(i)] = d[k];
   }
   if (!quad) {

@@ -12,7 +12,7 @@
 //     (yaw unwrapped).
 // Every signal is smoothed by the same zero-phase centred moving average (width: quad 11 ticks =
 // 27.5 ms, rover 3 ticks = 60 ms); the model side must be smoothed identically before comparing
-// (smooth_states()). Rover: planar entries only (N, E, yaw rate), the rest 0.
+// (smooth_like_measured()). Rover: planar entries only (N, E, yaw rate), the rest 0.
 //
 // valid[k]: the whole filter window around k was armed and, for the quad, airborne (estimated
 // height above home > 1 m: gear contact and the ground are not in the model; rover: forward
@@ -44,6 +44,13 @@ MeasuredDerivative measure_derivative(const ProfileTrace& t);
 
 // Applies the same centred moving average to each state column of per-tick values.
 std::vector<StateArray> smooth_states(const std::vector<StateArray>& x, int width);
+
+// A model's per-tick ṡ_m filtered as the measured ṡ is: smooth_states(), then, for the states
+// whose measurement is a centred difference (all but the IMU accelerations 3-5),
+// centred_difference_response() (signal_filter.hpp).
+std::vector<StateArray> smooth_like_measured(const std::vector<StateArray>& model, int width);
+// Whether state i's measured derivative is a centred difference.
+bool is_differenced_state(int i);
 
 // The accelerometer bias in body axes from the ticks before the first arming, standing level and
 // still on the ground (estimated speed < 0.3 m/s, gyro < 0.05 rad/s; the profile flights of `rvplayer fly` start so

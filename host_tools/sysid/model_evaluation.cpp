@@ -78,7 +78,7 @@ TraceEvaluation evaluate_trace(const rvp::core::model::IdentifiedModel& m, const
       ev.one_step[k][i] = std::fabs(e);
     }
   }
-  ev.model = smooth_states(raw, ev.measured.filter_width);
+  ev.model = smooth_like_measured(raw, ev.measured.filter_width);
   return ev;
 }
 

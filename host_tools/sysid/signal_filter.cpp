@@ -29,4 +29,10 @@ std::vector<double> centred_difference(const std::vector<double>& x, double dt_s
   return y;
 }
 
+std::vector<double> centred_difference_response(const std::vector<double>& xdot) {
+  std::vector<double> y(xdot);
+  for (size_t k = 1; k + 1 < xdot.size(); ++k) y[k] = 0.25 * xdot[k - 1] + 0.5 * xdot[k] + 0.25 * xdot[k + 1];
+  return y;
+}
+
 }  // namespace rvp::sysid

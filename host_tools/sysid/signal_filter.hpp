@@ -15,4 +15,11 @@ std::vector<double> centred_moving_average(const std::vector<double>& x, int wid
 // y[k] = (x[k + 1] − x[k − 1]) / (2 dt); one-sided at the ends.
 std::vector<double> centred_difference(const std::vector<double>& x, double dt_s);
 
+// What centred_difference does to a derivative: x[k + 1] − x[k − 1] is the integral of ẋ over
+// two ticks, so the difference quotient is ẋ averaged over [k − 1, k + 1], by the trapezoid rule
+// y[k] = (ẋ[k − 1] + 2·ẋ[k] + ẋ[k + 1]) / 4 (ends copied). A model derivative compared with a
+// differenced measurement must pass through it too, or the measurement is smoothed more than the
+// model (at the rover's 50 Hz the sharp yaw-acceleration peaks of a turn entry differ by ~10 %).
+std::vector<double> centred_difference_response(const std::vector<double>& xdot);
+
 }  // namespace rvp::sysid

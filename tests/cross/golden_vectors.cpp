@@ -247,6 +247,7 @@ void model_group(Digest& d) {
   rc.steer_yaw_accel_radps2 = 1.9f;
   rc.yaw_damping_mps2 = 3.8f;
   rc.understeer_damping_per_m = 0.2f;
+  rc.damping_fade_m3ps2 = 1.1f;  // its κ² hold acts above κ ≈ 1.07
   VehicleState r{};
   for (int i = 0; i < 3000; ++i) {
     const ActuatorCommand u{{rng.uniform(-0.2f, 0.8f), rng.uniform(-1.0f, 1.0f), 0.0f, 0.0f}};

@@ -149,7 +149,47 @@ TEST(RoverModel, SteadyTurnKeepsSpeedInBodyFrame) {
   EXPECT_NEAR(b.forward_mps, 1.0f, 0.02f);
   EXPECT_NEAR(b.lateral_mps, 0.0f, 0.05f);
   const float v = b.forward_mps;  // steady turn of the yaw equation (rover_model.hpp)
-  EXPECT_NEAR(s.rates_body_radps[2], c.steer_yaw_accel_radps2 * v * 0.3f / (c.yaw_damping_mps2 + c.understeer_damping_per_m * v * v), 0.01f);
+  EXPECT_NEAR(s.rates_body_radps[2],
+              c.steer_yaw_accel_radps2 * v * 0.3f / (c.yaw_damping_mps2 + c.understeer_damping_per_m * v * rover_speed_bar(v)),
+              0.01f);
+}
+
+TEST(RoverModel, SoftSpeedFloorIsContinuousAndStopsTurningAtRest) {
+  EXPECT_FLOAT_EQ(rover_speed_bar(0.0f), kRoverModelMinSpeed_mps);
+  EXPECT_NEAR(rover_speed_bar(3.0f), 3.0f, 0.05f);
+  EXPECT_FLOAT_EQ(rover_speed_bar(-1.2f), rover_speed_bar(1.2f));
+  const RoverCoefficients c = rover_coefficients();
+  // Steering moment per unit steering grows smoothly from 0 (no step at the floor).
+  float prev = 0.0f;
+  for (int i = 1; i <= 40; ++i) {
+    const float v = 0.05f * static_cast<float>(i);
+    const float a = rover_yaw_accel(c, v, 1.0f, 0.0f);
+    EXPECT_GT(a, prev) << v;
+    prev = a;
+  }
+}
+
+// The fade (saturating tyres) lowers the damping at large curvature but never makes it excite:
+// with no steering, ṙ opposes r at every yaw rate and speed, also far outside the fitted range,
+// and the fade's share is continuous where its hold on κ² starts.
+TEST(RoverModel, DampingFadeNeverTurnsDampingIntoExcitation) {
+  RoverCoefficients c = rover_coefficients();
+  c.damping_fade_m3ps2 = 0.8f * c.yaw_damping_mps2;  // strong fade: the hold acts from κ ≈ 0.65
+  for (float v : {0.0f, 0.3f, 1.0f, 3.0f, -1.0f}) {
+    for (int i = 1; i <= 200; ++i) {
+      const float r = 0.05f * static_cast<float>(i);
+      const float up = rover_yaw_accel(c, v, 0.0f, r);
+      EXPECT_LT(up, 0.0f) << "v " << v << " r " << r;
+      EXPECT_FLOAT_EQ(rover_yaw_accel(c, v, 0.0f, -r), -up);
+    }
+  }
+  RoverCoefficients no_fade = rover_coefficients();
+  const float v_bar = rover_speed_bar(1.0f);
+  const float r_hold = v_bar * math::sqrt(c.yaw_damping_mps2 / (3.0f * c.damping_fade_m3ps2));
+  const float fade_below = rover_yaw_accel(c, 1.0f, 0.0f, 0.999f * r_hold) - rover_yaw_accel(no_fade, 1.0f, 0.0f, 0.999f * r_hold);
+  const float fade_above = rover_yaw_accel(c, 1.0f, 0.0f, 1.001f * r_hold) - rover_yaw_accel(no_fade, 1.0f, 0.0f, 1.001f * r_hold);
+  EXPECT_GT(fade_below, 0.0f);
+  EXPECT_NEAR(fade_above, fade_below, 0.01f * fade_below);
 }
 
 }  // namespace
