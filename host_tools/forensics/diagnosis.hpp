@@ -36,11 +36,21 @@
 
 namespace rvp::forensics {
 
+// The log ends at the recorded accident (the vehicle stopped logging there), so a replay that
+// reaches the same accident state a few ticks later would run out of log first and be judged
+// "not reproduced". Every diagnosis replay therefore runs 1 s past the log's end (the held
+// disturbance, no further syncs): the tolerance on the accident's timing.
+inline replay::ReplayOptions diagnosis_replay_options() {
+  replay::ReplayOptions o;
+  o.extra_s = 1.0;
+  return o;
+}
+
 struct DiagnosisOptions {
   unsigned threads = 2;
   uint64_t seed = 1;
   size_t max_replays = 300;
-  replay::ReplayOptions replay;     // trace decimation, match tolerances
+  replay::ReplayOptions replay = diagnosis_replay_options();  // trace decimation, tolerances
   // Progress: replays done, best (f1 + f2) so far (-1 none), phase text.
   std::function<void(size_t replays, int best, const std::string& phase)> progress;
 };

@@ -166,23 +166,22 @@ TEST(AttackDiagnosis, GenuineAccidentPositionReadFromAccidentJson) {
   EXPECT_DOUBLE_EQ(spec.recorded_t_s, 22.5);
 }
 
-TEST(AttackDiagnosis, DefectiveCrashCheckThresholdIsTheRootCause) {
-  const rvp::proto::Scenario sc = attack_case("c01_rover_crash_check", 25.0);
-  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+// The scenario's malicious parameter update (there is one in each p / c case).
+std::string tampered_param(const rvp::proto::Scenario& sc) {
   std::string tampered;
   for (const auto& e : sc.event()) {
     if (e.malicious() && e.has_param_set()) tampered = e.param_set().name();
   }
-  ASSERT_FALSE(tampered.empty());
+  return tampered;
+}
 
-  const Diagnosis d = diagnose(f.input);
+// One of the minimal fixes is the tampered parameter: either its update is disabled or, for a
+// safety-check threshold, the threshold itself is changed back. (Another single-threshold fix may
+// exist too, e.g. enabling a disabled check; the verdict lists the alternatives.) No minimal fix
+// disables an event the scenario did not mark malicious.
+void expect_root_cause_is(const Diagnosis& d, const std::string& tampered) {
   ASSERT_EQ(d.kind, DiagnosisKind::kRootCause) << d.verdict;
   ASSERT_FALSE(d.search.minimal.empty());
-  // One of the minimal fixes is the tampered threshold: either the tampered update is disabled
-  // or the threshold itself is changed back. (Another single-threshold fix may exist too, e.g.
-  // enabling a disabled check; the verdict lists the alternatives.) No minimal fix disables an
-  // event the scenario did not mark malicious.
   bool named = false;
   for (const RootCauseSolution& s : d.search.minimal) {
     for (size_t i : s.changed_thresholds) named = named || d.thresholds[i].name == tampered;
@@ -194,6 +193,35 @@ TEST(AttackDiagnosis, DefectiveCrashCheckThresholdIsTheRootCause) {
   }
   EXPECT_TRUE(named) << d.verdict;
   EXPECT_NE(d.verdict.find(tampered), std::string::npos) << d.verdict;
+}
+
+TEST(AttackDiagnosis, DefectiveCrashCheckThresholdIsTheRootCause) {
+  const rvp::proto::Scenario sc = attack_case("c01_rover_crash_check", 25.0);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const std::string tampered = tampered_param(sc);
+  ASSERT_FALSE(tampered.empty());
+  expect_root_cause_is(diagnose(f.input), tampered);
+}
+
+// Parameter tampering among nine legitimate updates (paper Table IV): the one malicious update is
+// the only minimal fix. The log stops at the accident, a few ticks before the replay reaches the
+// same swing; diagnosis_replay_options()' grace second is what lets the vanilla replay reproduce
+// it (without it the search also blamed the legitimate cruise-speed update).
+TEST(AttackDiagnosis, TamperedGainAmongLegitimateUpdatesIsTheRootCause) {
+  const rvp::proto::Scenario sc = attack_case("p01_quad_square_vel_p", 26.0);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const std::string tampered = tampered_param(sc);
+  ASSERT_FALSE(tampered.empty());
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  size_t genuine_updates = 0;
+  for (const EventCandidate& e : d.events) {
+    genuine_updates += e.label.find("parameter update") == 0 && e.label.find(tampered) == std::string::npos;
+  }
+  EXPECT_GE(genuine_updates, 9u) << "the legitimate updates must be in the log and candidates";
+  expect_root_cause_is(d, tampered);
 }
 
 }  // namespace
