@@ -254,6 +254,12 @@ void model_group(Digest& d) {
     r = model::rover_step(rc, r, u, 0.02f);
     add_state(d, r);
   }
+  // Yaw rates beyond the trajectory's: the fade's κ² hold (|κ| up to 4 /m at the soft speed floor).
+  for (int i = 0; i <= 200; ++i) {
+    VehicleState q = r;
+    q.rates_body_radps[2] = 0.02f * static_cast<float>(i - 100);
+    add_state(d, model::rover_derivative(rc, q, ActuatorCommand{{0.3f, rng.uniform(-1.0f, 1.0f), 0.0f, 0.0f}}));
+  }
 }
 
 // newlib-nano's printf has no %ll: print 64-bit values as two 32-bit halves everywhere.
