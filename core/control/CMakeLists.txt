@@ -12,6 +12,7 @@ target_sources(rvp_core PRIVATE
   quad_mixer.cpp
   rover_autopilot.cpp
   rover_crash_check.cpp
+  sensor_calibration.cpp
   thrust_loss_check.cpp
   wp_nav.cpp
 )

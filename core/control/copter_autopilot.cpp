@@ -3,6 +3,7 @@
 #include "core/control/copter_autopilot.hpp"
 
 #include "core/control/math_shim.hpp"
+#include "core/control/sensor_calibration.hpp"
 
 namespace rvp::core {
 namespace {
@@ -109,6 +110,7 @@ void CopterAutopilot::reload_params() noexcept {
   ec.vel_gate_sigma = params_.get(ParamId::EK3_VEL_I_GATE) * 0.01f;
   ec.hgt_gate_sigma = params_.get(ParamId::EK3_HGT_I_GATE) * 0.01f;
   ec.gps_vel_noise_mps = params_.get(ParamId::EK3_VELNE_M_NSE);
+  load_sensor_calibration(params_, &ec);
   est_.set_config(ec);
   params_revision_ = params_.revision();
 }

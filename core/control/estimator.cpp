@@ -13,6 +13,7 @@ constexpr float kAlignMin_s = 0.5f;         // fast alignment always runs at lea
 constexpr float kAlignMaxSpeed_mps = 0.3f;  // GPS ground speed that ends fast alignment
 constexpr float kKpAlign = 2.0f, kKpTilt = 0.25f, kKpYaw = 0.25f, kKiGyro = 0.01f;
 constexpr float kGyroBiasMax_radps = 0.1f;
+constexpr float kStillGyroTol_radps = 0.03f;  // start-up gyro calibration: motion threshold
 constexpr float kBiasProcessNoise = 1.0e-4f;  // (m/s/s)^2 per s random walk of the accel bias
 constexpr float kRangeNoise_m = 0.05f;
 constexpr float kAccelLpfTau_s = 1.0f;  // both sides of the tilt comparison (GPS accel, IMU)
@@ -89,8 +90,9 @@ void Estimator::reset() noexcept {
   for (int i = 0; i < 3; ++i) {
     gyro_bias_radps_[i] = accel_ned_mps2_[i] = gps_accel_ned_mps2_[i] = 0.0f;
     imu_sf_lpf_ned_mps2_[i] = i == 2 ? -kG : 0.0f;
-    corr_pos_[i] = corr_vel_[i] = 0.0f;
+    corr_pos_[i] = corr_vel_[i] = gyro_sum_radps_[i] = 0.0f;
   }
+  gyro_samples_ = 0;
   q_[0] = 1.0f; q_[1] = q_[2] = q_[3] = 0.0f;
   history_head_ = history_count_ = 0;
   have_last_gps_ = false;
@@ -147,6 +149,21 @@ void Estimator::update_dcm_and_euler() noexcept {
   state_.euler_rad[0] = cm::atan2(dcm_[2][1], dcm_[2][2]);
   state_.euler_rad[1] = cm::asin(-dcm_[2][0]);
   state_.euler_rad[2] = cm::atan2(dcm_[1][0], dcm_[0][0]);
+}
+
+void Estimator::accumulate_still_gyro(const float gyro[3]) noexcept {
+  // Standing still the mean reading is the bias. Without it the integral term would need tens of
+  // seconds in flight, with a proportional tilt/heading error of bias / kp meanwhile. A reading
+  // far from the mean so far means the vehicle moved (settling on its legs, rocked by wind): the
+  // mean restarts from it, as ArduPilot's start-up gyro calibration retries until it is still.
+  bool moved = false;
+  for (int i = 0; i < 3; ++i) {
+    const float mean = gyro_samples_ > 0 ? gyro_sum_radps_[i] / static_cast<float>(gyro_samples_) : gyro[i];
+    moved = moved || cm::fabs(gyro[i] - mean) > kStillGyroTol_radps;
+  }
+  if (moved) gyro_samples_ = 0;
+  for (int i = 0; i < 3; ++i) gyro_sum_radps_[i] = (gyro_samples_ > 0 ? gyro_sum_radps_[i] : 0.0f) + gyro[i];
+  ++gyro_samples_;
 }
 
 void Estimator::update_attitude(const SensorFrame& f, float dt) noexcept {
@@ -210,11 +227,14 @@ void Estimator::update_attitude(const SensorFrame& f, float dt) noexcept {
     }
   }
   float w[3];
+  if (aligning) accumulate_still_gyro(f.imu.gyro_body_radps);
   for (int i = 0; i < 3; ++i) {
-    if (!aligning) {
+    if (aligning) {
+      gyro_bias_radps_[i] = gyro_sum_radps_[i] / static_cast<float>(gyro_samples_);
+    } else {
       gyro_bias_radps_[i] -= kKiGyro * err[i] * dt;
-      gyro_bias_radps_[i] = cm::constrain(gyro_bias_radps_[i], -kGyroBiasMax_radps, kGyroBiasMax_radps);
     }
+    gyro_bias_radps_[i] = cm::constrain(gyro_bias_radps_[i], -kGyroBiasMax_radps, kGyroBiasMax_radps);
     state_.rates_body_radps[i] = f.imu.gyro_body_radps[i] - gyro_bias_radps_[i];
     w[i] = state_.rates_body_radps[i] + err[i];
   }
@@ -350,7 +370,17 @@ void Estimator::fuse_height(const SensorFrame& f) noexcept {
   }
 }
 
-void Estimator::update(const SensorFrame& frame, float nominal_dt_s) noexcept {
+SensorFrame Estimator::calibrated(const SensorFrame& raw) const noexcept {
+  SensorFrame f = raw;
+  for (int i = 0; i < 3; ++i) {
+    f.imu.accel_body_mps2[i] = raw.imu.accel_body_mps2[i] - config_.accel_offset_mps2[i];
+    f.mag.field_body_ga[i] = raw.mag.field_body_ga[i] + config_.mag_offset_ga[i];
+  }
+  return f;
+}
+
+void Estimator::update(const SensorFrame& raw, float nominal_dt_s) noexcept {
+  const SensorFrame frame = calibrated(raw);
   float dt = nominal_dt_s;
   if (status_.initialised && frame.t_us > last_t_us_) {
     dt = cm::constrain(static_cast<float>(frame.t_us - last_t_us_) * 1.0e-6f, 1.0e-4f, 0.1f);

@@ -8,6 +8,10 @@
 //  - rangefinder height above a flat ground at home altitude, below range_max_use_m.
 // Position/velocity use one 3-state Kalman filter per NED axis (pos, vel, accel bias).
 //
+// Gyro bias: while the stationary alignment runs the bias is the mean gyro reading (the vehicle
+// is still: ArduPilot's start-up gyro calibration, INS_GYR_CAL); afterwards the attitude filter's
+// integral term tracks its drift (as the EKF's gyro-bias states do).
+//
 // GPS glitch handling: a GPS position innovation beyond pos_gate_sigma * sqrt(S) is rejected and
 // the glitch flag raised; after gps_reset_timeout_s of continuous rejection the horizontal
 // position is reset to GPS (as ArduPilot's EKF does). A slow spoofing drift (e.g. 0.5 m/s)
@@ -48,6 +52,11 @@ struct EstimatorConfig {
   float baro_noise_m = 0.5f;
   float gps_vel_noise_mps = 0.3f;
   float accel_noise_mps2 = 0.15f;     // process noise of the velocity state
+  // Sensor calibration (ArduPilot's COMPASS_OFS_* / 1000 and INS_ACCOFFS_*): every reading the
+  // filter uses is corrected first, field = raw + mag_offset, specific force = raw - accel_offset.
+  // Zero (the defaults) leaves the readings as they are.
+  float mag_offset_ga[3] = {0.0f, 0.0f, 0.0f};
+  float accel_offset_mps2[3] = {0.0f, 0.0f, 0.0f};
 };
 
 struct EstimatorStatus {
@@ -106,7 +115,11 @@ class Estimator {
   // side of the tilt comparison, read at the same delay as the GPS it is compared with).
   struct HistoryEntry { float pos[3]; float vel[3]; float acc[3]; };
 
+  // The frame with the configured calibration applied (the only place raw readings are used).
+  SensorFrame calibrated(const SensorFrame& raw) const noexcept;
   void initialise(const SensorFrame& f) noexcept;
+  // One reading into the start-up gyro calibration's mean (restarted when the vehicle moves).
+  void accumulate_still_gyro(const float gyro[3]) noexcept;
   void update_attitude(const SensorFrame& f, float dt) noexcept;
   void update_dcm_and_euler() noexcept;
   void predict_position(const SensorFrame& f, float dt) noexcept;
@@ -138,6 +151,8 @@ class Estimator {
   float dt_s_ = 0.0025f;
   float gps_reject_s_ = 0.0f;
   float align_s_ = 0.0f;
+  float gyro_sum_radps_[3] = {0.0f, 0.0f, 0.0f};  // gyro readings summed during the alignment
+  uint32_t gyro_samples_ = 0;
   uint64_t last_t_us_ = 0;
 };
 

@@ -124,5 +124,14 @@
      ground vehicle's Doppler velocity is good to a few cm/s; at 0.3 the filter trusts inertial \
      integration so much that a 0.02 m/s/s residual holds the standstill speed above           \
      CRASH_BLK_SPD. Appended last: existing parameter ids keep their values. */                \
-  X(EK3_VELNE_M_NSE, "m/s", 0.3f, 0.1f, 0.05f, 5.0f, B)
+  X(EK3_VELNE_M_NSE, "m/s", 0.3f, 0.1f, 0.05f, 5.0f, B)                       \
+  /* sensor calibration (AP_Compass, AP_InertialSensor), set by the pre-flight calibration.     \
+     COMPASS_OFS is ADDED to the raw field (mGauss); INS_ACCOFFS is SUBTRACTED from the raw     \
+     specific force (m/s/s), as in ArduPilot. Ranges as ArduPilot's. */                         \
+  X(COMPASS_OFS_X, "mGauss", 0.0f, 0.0f, -400.0f, 400.0f, B)                   \
+  X(COMPASS_OFS_Y, "mGauss", 0.0f, 0.0f, -400.0f, 400.0f, B)                   \
+  X(COMPASS_OFS_Z, "mGauss", 0.0f, 0.0f, -400.0f, 400.0f, B)                   \
+  X(INS_ACCOFFS_X, "m/s/s", 0.0f, 0.0f, -3.5f, 3.5f, B)                        \
+  X(INS_ACCOFFS_Y, "m/s/s", 0.0f, 0.0f, -3.5f, 3.5f, B)                        \
+  X(INS_ACCOFFS_Z, "m/s/s", 0.0f, 0.0f, -3.5f, 3.5f, B)
 // NOLINTEND

@@ -29,11 +29,19 @@ struct Rig {
   SensorSim sensors;
   Estimator est;
   uint64_t t_us = 0;
+  // Sensor errors on top of the noise: constant gyro bias, compass hard iron, accel offset.
+  float gyro_bias[3] = {0, 0, 0}, hard_iron[3] = {0, 0, 0}, accel_offset[3] = {0, 0, 0};
   explicit Rig(unsigned seed = 1, SensorNoise n = SensorNoise{}) : sensors(seed, n) {}
   void run(double s) {
     const int n = static_cast<int>(s * 400);
     for (int i = 0; i < n; ++i) {
-      est.update(sensors.make(t_us, truth.pos, truth.vel, truth.R, truth.w, truth.acc), 0.0025f);
+      SensorFrame f = sensors.make(t_us, truth.pos, truth.vel, truth.R, truth.w, truth.acc);
+      for (int k = 0; k < 3; ++k) {
+        f.imu.gyro_body_radps[k] += gyro_bias[k];
+        f.imu.accel_body_mps2[k] += accel_offset[k];
+        f.mag.field_body_ga[k] += hard_iron[k];
+      }
+      est.update(f, 0.0025f);
       truth.step(0.0025);
       t_us += 2500;
     }
@@ -135,6 +143,39 @@ TEST(Estimator, BaroOnlyHeightWhenGpsOff) {
   r.truth.pos[2] = -25.0;
   r.run(10.0);
   EXPECT_NEAR(r.est.state().pos_ned_m[2], -25.0f, 0.5f);
+}
+
+TEST(Estimator, StationaryAlignmentLearnsTheGyroBias) {
+  Rig r(11);
+  const float bias[3] = {0.004f, -0.003f, 0.005f};
+  for (int k = 0; k < 3; ++k) r.gyro_bias[k] = bias[k];
+  r.run(1.0);  // standing still until "arming", as the field simulator's vehicles do
+  r.est.end_alignment();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.est.gyro_bias_radps()[k], bias[k], 0.0005f) << "axis " << k;
+  r.run(10.0);  // the integral term alone would leave bias / kp = ~1 deg for tens of seconds
+  EXPECT_NEAR(r.est.state().euler_rad[0], 0.0f, 0.004f);
+  EXPECT_NEAR(r.est.state().euler_rad[1], 0.0f, 0.004f);
+  EXPECT_NEAR(r.est.state().euler_rad[2], 0.0f, 0.008f);
+}
+
+// A hard-iron offset across the horizontal field turns the heading; COMPASS_OFS (config
+// mag_offset_ga = -hard iron) removes it, and INS_ACCOFFS the tilt of an accelerometer offset.
+TEST(Estimator, CalibrationOffsetsRemoveHeadingAndTiltErrors) {
+  Rig raw(13), cal(13);
+  for (Rig* r : {&raw, &cal}) {
+    r->hard_iron[1] = 0.02f;      // ~5.7 deg on a 0.2 Ga horizontal field
+    r->accel_offset[0] = 0.15f;   // ~0.9 deg of pitch
+  }
+  EstimatorConfig c = cal.est.config();
+  c.mag_offset_ga[1] = -0.02f;
+  c.accel_offset_mps2[0] = 0.15f;
+  cal.est.set_config(c);
+  raw.run(20.0);
+  cal.run(20.0);
+  EXPECT_GT(std::fabs(raw.est.state().euler_rad[2]), 0.07f);
+  EXPECT_GT(std::fabs(raw.est.state().euler_rad[1]), 0.01f);
+  EXPECT_NEAR(cal.est.state().euler_rad[2], 0.0f, 0.01f);
+  EXPECT_NEAR(cal.est.state().euler_rad[1], 0.0f, 0.004f);
 }
 
 }  // namespace
