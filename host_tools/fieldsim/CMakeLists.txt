@@ -8,6 +8,8 @@ add_library(rvp_fieldsim STATIC
   quad_plant.cpp
   rover_plant.cpp
   sensor_suite.cpp
+  sphere_fit.cpp
+  preflight_calibration.cpp
   scenario_loader.cpp
   sensor_spoofer.cpp
   planned_path.cpp

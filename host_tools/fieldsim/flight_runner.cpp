@@ -8,6 +8,7 @@
 #include "host_tools/fieldsim/flight_tap.hpp"
 #include "host_tools/fieldsim/obstacle_map.hpp"
 #include "host_tools/fieldsim/planned_path.hpp"
+#include "host_tools/fieldsim/preflight_calibration.hpp"
 #include "host_tools/fieldsim/quad_plant.hpp"
 #include "host_tools/fieldsim/rover_plant.hpp"
 #include "host_tools/fieldsim/sensor_spoofer.hpp"
@@ -170,6 +171,9 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
   const auto n_ticks = static_cast<uint64_t>(std::ceil(sc.duration_s() * rate - 1e-9));
   const uint64_t progress_every = std::max<uint64_t>(1, n_ticks / 100);
 
+  if (opt.preflight_calibration) {
+    for (const CalibrationParam& p : calibrate_sensors(scfg, seed).params) (void)ap->set_param(p.name, p.value, 0);
+  }
   ap->load_mission(build_mission(sc), 0);
   (void)ap->set_mode("AUTO", 0);
 

@@ -2,6 +2,7 @@
 // sensors, spoofing attacker) with the vehicle's autopilot (core/control), at the autopilot's
 // loop rate (quad 400 Hz, rover 50 Hz), until the accident or the scenario's duration. Host only.
 //
+// Before tick 0: the pre-flight sensor calibration's parameter sets (FlyOptions), at t = 0.
 // Per tick k (t = k / rate): apply the scenario events due at t (in time, then file order);
 // sample the sensors from the truth state at t; let the spoofer alter them; run the autopilot;
 // report the tick to the observer; step the plant over [t, t + dt) in the wind at t; check the
@@ -38,6 +39,9 @@ struct FlyOptions {
   std::set<int> disabled_gusts;      // indices into Scenario.environment.gust
   std::function<void(double fraction, double t_s)> progress;  // called about every 1 %
   bool profile_trace = false;        // fly_to_directory also writes profile.csv (sysid input)
+  // Calibrate the compass and accelerometer before arming and set COMPASS_OFS_* / INS_ACCOFFS_*
+  // (preflight_calibration.hpp), as an ArduPilot vehicle must be. false: fly uncalibrated.
+  bool preflight_calibration = true;
   // Replaces the autopilot port with a wrapper of it (HIL command recording, hil_inputs_writer.hpp).
   std::function<std::unique_ptr<AutopilotPort>(std::unique_ptr<AutopilotPort>)> wrap_autopilot;
   // When set, fly_to_directory also writes hil_inputs.bin with this configuration (the one the

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/control/param_table.hpp"
+#include "core/control/sensor_calibration.hpp"
 #include "host_tools/forensics/state_replay.hpp"
 #include "host_tools/replay/replay_executor.hpp"
 
@@ -37,8 +38,14 @@ std::string number(double v) {
 // mission started (arming). The mission upload, the first AUTO and the arming are the flight plan
 // itself: disabling them "avoids" every accident by not flying, and state synchronisation hides
 // that from the pre-accident match, so they are not candidates. *index maps candidate -> event.
-bool flight_plan_event(const replay::ReplayEvent& e, bool armed_yet) {
-  return e.kind != ReplayEventKind::kParamSet && !armed_yet;
+// Likewise the pre-flight sensor calibration (COMPASS_OFS_*, INS_ACCOFFS_* set before arming):
+// the vehicle's setup, which the replay's synthesised sensors assume (sensor_synthesiser.hpp), so
+// disabling it changes nothing the search could learn from.
+bool flight_plan_event(const replay::ReplayEvent& e, bool armed_yet, const ParamTable& table) {
+  if (armed_yet) return false;
+  if (e.kind != ReplayEventKind::kParamSet) return true;
+  ParamId id{};
+  return table.find(e.name.c_str(), &id) == rvp::Status::kOk && rvp::core::is_sensor_calibration(id);
 }
 
 std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std::vector<size_t>* index) {
@@ -47,7 +54,7 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std:
   bool armed_yet = false;
   for (size_t k = 0; k < in.events.size(); ++k) {
     const replay::ReplayEvent& e = in.events[k];
-    const bool plan = flight_plan_event(e, armed_yet);
+    const bool plan = flight_plan_event(e, armed_yet, table);
     if (e.kind == ReplayEventKind::kArm) armed_yet = true;
     EventCandidate c;
     c.t_s = static_cast<double>(e.t_us) * 1e-6;

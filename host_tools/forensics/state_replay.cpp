@@ -1,5 +1,7 @@
 #include "host_tools/forensics/state_replay.hpp"
 
+#include "core/control/param_table.hpp"
+#include "core/control/sensor_calibration.hpp"
 #include "host_tools/replay/recorded_sensors.hpp"
 
 #include <algorithm>
@@ -42,6 +44,19 @@ Frames frames_of(const replay::ReplayInput& in, double t_end_s) {
   return out;
 }
 
+// The vehicle's sensor calibration as its log's parameter sets before the arming left it (the
+// recorded readings are raw: the filter must correct them as the vehicle's did).
+rvp::core::EstimatorConfig calibrated_config(const replay::ReplayInput& in) {
+  rvp::core::ParamTable table(in.quad() ? rvp::core::Vehicle::kCopter : rvp::core::Vehicle::kRover);
+  for (const replay::ReplayEvent& e : in.events) {
+    if (e.kind == replay::ReplayEventKind::kArm) break;
+    if (e.kind == replay::ReplayEventKind::kParamSet) (void)table.set(e.name.c_str(), e.value);
+  }
+  rvp::core::EstimatorConfig c;
+  rvp::core::load_sensor_calibration(table, &c);
+  return c;
+}
+
 void step(Estimator& est, const Frames& fr, size_t k) {
   if (k == fr.arm_tick) est.end_alignment();
   est.update(fr.f[k], static_cast<float>(fr.dt_s));
@@ -63,6 +78,7 @@ std::vector<StateReplaySample> replay_state(const replay::ReplayInput& in, const
   const Frames fr = frames_of(in, o.t_end_s);
   std::vector<StateReplaySample> out;
   Estimator est;
+  est.set_config(calibrated_config(in));
   const bool anchored = o.restrict_from_s >= 0.0;
   est.set_sources(anchored ? o.anchor : o.sources);
   const size_t every = std::max<size_t>(1, static_cast<size_t>(std::lround(o.sample_every_s / fr.dt_s)));
@@ -83,6 +99,7 @@ std::vector<StateReplaySample> windowed_replay(const replay::ReplayInput& in, co
   const size_t w = static_cast<size_t>(std::lround(window_s / fr.dt_s));
   const size_t st = std::max<size_t>(1, static_cast<size_t>(std::lround(step_s / fr.dt_s)));
   Estimator est;
+  est.set_config(calibrated_config(in));
   est.set_sources(anchor);
   for (size_t k = 0; k + w < fr.f.size(); ++k) {
     step(est, fr, k);

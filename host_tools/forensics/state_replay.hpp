@@ -5,7 +5,8 @@
 // prediction input and always present; "only IMU" = every aiding sensor off (dead reckoning).
 // Open loop: no vehicle model, no autopilot, so a spoofed reading does not act on the replayed
 // vehicle (a closed-loop replay would reproduce the spoof's physical effect); the two replays
-// differ only in which data path feeds the shared fusion state.
+// differ only in which data path feeds the shared fusion state. The filter applies the vehicle's
+// sensor calibration (COMPASS_OFS_*, INS_ACCOFFS_* from the log's parameter sets before arming).
 //
 // The filter ticks at the loop rate; the IMU reading is held between raw records and a slow
 // sensor is fresh only at a record that carries it (as the replayer's SensorSource::kRecorded).

@@ -8,8 +8,19 @@ RecordedSensors::RecordedSensors(const std::vector<RawSensorSample>& raw) : raw_
   held_.frame.imu.accel_body_mps2[2] = -rvp::core::model::kGravityMps2;
 }
 
+void RecordedSensors::hold(const RawSensorSample& r) {
+  // A record without a slow sensor leaves that sensor's last reading in place, as the vehicle's
+  // sensor frame does (a compass of all zeros would read as a field along the calibration offset).
+  RawSensorSample next = r;
+  if (!r.has_gps) next.frame.gps = held_.frame.gps;
+  if (!r.has_baro) next.frame.baro = held_.frame.baro;
+  if (!r.has_mag) next.frame.mag = held_.frame.mag;
+  if (!r.has_range) next.frame.range = held_.frame.range;
+  held_ = next;
+}
+
 const rvp::core::SensorFrame& RecordedSensors::at(uint64_t t_us) {
-  while (next_ < raw_.size() && raw_[next_].t_us <= t_us) held_ = raw_[next_++];
+  while (next_ < raw_.size() && raw_[next_].t_us <= t_us) hold(raw_[next_++]);
   const bool fresh = held_.t_us == t_us && next_ > 0;
   frame_ = held_.frame;
   frame_.t_us = t_us;

@@ -167,7 +167,7 @@ void ReplayRun::apply(const Scheduled& s, uint64_t t_us) {
         return;
       }
       st = ap_->set_param(e.name, e.value, t_us);
-      if (st == rvp::Status::kOk && e.name == "GPS_DELAY_MS") synth_.set_gps_delay_s(e.value * 1e-3f);
+      if (st == rvp::Status::kOk) synth_.set_param(e.name, e.value);
       break;
     case ReplayEventKind::kModeChange: st = ap_->set_mode(e.name, t_us); break;
     case ReplayEventKind::kArm: st = ap_->arm(e.value > 0.5f, t_us); break;

@@ -38,6 +38,15 @@ void SensorSynthesiser::set_gps_delay_s(float delay_s) {
   delay_ticks_ = std::min(history_.size() - 1, static_cast<size_t>(ticks));
 }
 
+void SensorSynthesiser::set_param(const std::string& name, float value) {
+  if (name == "GPS_DELAY_MS") set_gps_delay_s(value * 1e-3f);
+  const std::string axes = "XYZ";
+  for (size_t i = 0; i < 3; ++i) {
+    if (name == std::string("COMPASS_OFS_") + axes[i]) mag_offset_ga_[i] = -value * 1e-3f;
+    if (name == std::string("INS_ACCOFFS_") + axes[i]) accel_offset_mps2_[i] = value;
+  }
+}
+
 bool SensorSynthesiser::due(uint64_t tick, uint32_t rate_hz) const {
   if (rate_hz == 0 || rate_hz >= loop_hz_) return true;
   const uint64_t every = loop_hz_ / rate_hz;
@@ -55,7 +64,8 @@ rvp::core::SensorFrame SensorSynthesiser::synthesise(uint64_t tick, uint64_t t_u
   const float sf_ned[3] = {accel_ned_mps2[0], accel_ned_mps2[1], accel_ned_mps2[2] - g};
   for (int i = 0; i < 3; ++i) {
     f.imu.gyro_body_radps[i] = s.rates_body_radps[i];
-    f.imu.accel_body_mps2[i] = r[0][i] * sf_ned[0] + r[1][i] * sf_ned[1] + r[2][i] * sf_ned[2];
+    f.imu.accel_body_mps2[i] =
+        r[0][i] * sf_ned[0] + r[1][i] * sf_ned[1] + r[2][i] * sf_ned[2] + accel_offset_mps2_[i];
   }
 
   const size_t slot = static_cast<size_t>(tick % history_.size());
@@ -83,7 +93,9 @@ rvp::core::SensorFrame SensorSynthesiser::synthesise(uint64_t tick, uint64_t t_u
   }
   if (due(tick, cfg_.mag_rate_hz)) {
     const float* b = cfg_.earth_field_ned_ga;
-    for (int i = 0; i < 3; ++i) f.mag.field_body_ga[i] = r[0][i] * b[0] + r[1][i] * b[1] + r[2][i] * b[2];
+    for (int i = 0; i < 3; ++i) {
+      f.mag.field_body_ga[i] = r[0][i] * b[0] + r[1][i] * b[1] + r[2][i] * b[2] + mag_offset_ga_[i];
+    }
     f.mag.fresh = true;
   }
   if (cfg_.has_rangefinder && due(tick, cfg_.range_rate_hz)) {

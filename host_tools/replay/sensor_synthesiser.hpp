@@ -6,9 +6,13 @@
 //   estimator compensates that latency, so undelayed GPS would bias it during manoeuvres);
 //   baro: altitude above the origin; mag: earth field rotated into the body; rangefinder:
 //   height above the ground along body z (quad only), unhealthy beyond range_max_m.
+// The compass and accelerometer carry the offsets the vehicle's calibration parameters name
+// (COMPASS_OFS_*, INS_ACCOFFS_*: set_param): the replayed vehicle's sensors are taken to be as
+// its calibration found them, so the autopilot's correction leaves the ideal readings.
 // Host only. Complexity O(1) per tick; allocates at construction only.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/control/sensor_frame.hpp"
@@ -22,6 +26,9 @@ class SensorSynthesiser {
   SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz, float ground_d_m);
 
   void set_gps_delay_s(float delay_s);
+  // A parameter set the autopilot accepted: GPS_DELAY_MS and the sensor calibration shape the
+  // synthesised readings; other names are ignored.
+  void set_param(const std::string& name, float value);
 
   // The frame for control tick `tick` (t_us) from the state at that tick and the NED
   // acceleration acting on it. Ticks must be consecutive from 0.
@@ -40,6 +47,8 @@ class SensorSynthesiser {
   float ground_d_m_;
   std::vector<PosVel> history_;  // ring, one entry per tick
   size_t delay_ticks_ = 0;
+  float mag_offset_ga_[3] = {0.0f, 0.0f, 0.0f};      // in the raw reading (= -COMPASS_OFS)
+  float accel_offset_mps2_[3] = {0.0f, 0.0f, 0.0f};  // in the raw reading (= INS_ACCOFFS)
   rvp::core::SensorFrame held_{};
 };
 
