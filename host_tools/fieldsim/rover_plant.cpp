@@ -125,14 +125,22 @@ void RoverPlant::substep(double h, double throttle, double steering, const Eigen
   const double ax = fx / p_.mass_kg + r_ * vy_;
   const double ay = fy / p_.mass_kg - r_ * vx_;
   const double r_dot = mz / p_.izz_kgm2;
+  const double vx0 = vx_, vy0 = vy_, r0 = r_;
   vx_ += ax * h;
   vy_ += ay * h;
   r_ += r_dot * h;
+  // The accelerometer reads every non-gravitational force: the applied ones below, or, when
+  // static friction holds the rover, whatever acceleration is left (the friction cancels the
+  // rest: a rover parked in a 20 m/s wind does not feel the wind's drag as an acceleration).
+  double sf_x = fx / p_.mass_kg;
+  double sf_y = fy / p_.mass_kg;
   // Lateral slip dies out when almost stopped (static friction holds the tyres).
   if (std::fabs(vx_) < 0.05 && std::fabs(drive_n_) < p_.rolling_coeff * weight) {
     vx_ *= 0.5;
     vy_ *= 0.5;
     r_ *= 0.5;
+    sf_x = (vx_ - vx0) / h - r0 * vy0;
+    sf_y = (vy_ - vy0) / h + r0 * vx0;
   }
   yaw_rad_ += r_ * h;
   yaw_rad_ = std::remainder(yaw_rad_, 2.0 * 3.14159265358979323846);
@@ -143,7 +151,7 @@ void RoverPlant::substep(double h, double throttle, double steering, const Eigen
   state_.pos_ned_m += state_.vel_ned_mps * h;
   state_.att_body_to_ned = quat_from_euler(0.0, 0.0, yaw_rad_);
   state_.rates_body_radps = Eigen::Vector3d(0.0, 0.0, r_);
-  state_.specific_force_body_mps2 = Eigen::Vector3d(fx / p_.mass_kg, fy / p_.mass_kg, -kGravityMps2);
+  state_.specific_force_body_mps2 = Eigen::Vector3d(sf_x, sf_y, -kGravityMps2);
   state_.height_agl_m = p_.cg_height_m;
   state_.on_ground = true;
   t_s_ += h;
