@@ -2,6 +2,7 @@
 
 #include <google/protobuf/text_format.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -22,6 +23,10 @@ Coeffs coefficients_by_name(const std::map<std::string, float>& by_name, const s
     if (it == by_name.end()) {
       throw ModelFileError(std::string("model file: ") + vehicle + " coefficient '" + Coeffs::kNames[i] +
                            "' is missing");
+    }
+    if (!std::isfinite(it->second)) {
+      throw ModelFileError(std::string("model file: ") + vehicle + " coefficient '" + Coeffs::kNames[i] +
+                           "' is not a finite number");
     }
     a[i] = it->second;
   }
@@ -75,7 +80,14 @@ core::LoggerModel logger_model_from(const rvp::proto::VehicleModel& m) {
     throw ModelFileError("model file: e_max needs 12 entries (StateIndex order), has " +
                          std::to_string(m.e_max_size()));
   }
-  for (uint32_t i = 0; i < core::kLoggedStateCount; ++i) out.e_max[i] = m.e_max(static_cast<int>(i));
+  for (uint32_t i = 0; i < core::kLoggedStateCount; ++i) {
+    // A NaN E_max would make every alpha "beyond E_max" (logging at the full rate for ever) and an
+    // infinite one would never raise the rate: both are damage, not a model.
+    out.e_max[i] = m.e_max(static_cast<int>(i));
+    if (!std::isfinite(out.e_max[i])) {
+      throw ModelFileError("model file: e_max[" + std::to_string(i) + "] is not a finite number");
+    }
+  }
   if (out.model_id.assign(m.model_id().c_str()) != rvp::Status::kOk) {
     throw ModelFileError("model file: model_id must be <= 32 printable ASCII chars");
   }

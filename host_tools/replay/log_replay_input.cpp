@@ -1,6 +1,7 @@
 #include "host_tools/replay/log_replay_input.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -196,26 +197,63 @@ AccidentSpec accident_spec_from(const rvp::proto::Scenario& scenario) {
   return a;
 }
 
+namespace {
+
+// "origin:line: key: what", the line being the one the match starts on.
+[[noreturn]] void accident_json_error(const std::string& text, const std::string& origin, size_t at,
+                                      const std::string& key, const std::string& what) {
+  const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  throw std::runtime_error(origin + ":" + std::to_string(line) + ": \"" + key + "\": " + what);
+}
+
+// A JSON number as written by `rvplayer fly` (finite, no trailing garbage).
+double accident_json_number(const std::string& text, const std::string& origin, size_t at, const std::string& key,
+                            const std::string& token) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(token, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != token.size() || !std::isfinite(v)) {
+    accident_json_error(text, origin, at, key, "expected a finite number, found '" + token + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+void parse_accident_json(const std::string& text, const std::string& origin, AccidentSpec* spec) {
+  std::smatch m;
+  auto at = [&](size_t group) { return static_cast<size_t>(m.position(group)); };
+  if (std::regex_search(text, m, std::regex("\"accident\"\\s*:\\s*(true|false)"))) {
+    spec->recorded_happened = m[1] == "true";
+  } else if (std::regex_search(text, m, std::regex("\"accident\"\\s*:\\s*([^\\s,}]*)"))) {
+    accident_json_error(text, origin, at(1), "accident", "expected true or false, found '" + m[1].str() + "'");
+  }
+  if (std::regex_search(text, m, std::regex("\"kind\"\\s*:\\s*\"([^\"]*)\""))) {
+    spec->recorded_kind = m[1] == "none" ? "" : m[1].str();
+  }
+  if (std::regex_search(text, m, std::regex("\"t_s\"\\s*:\\s*([-0-9.eE+]*)"))) {
+    spec->recorded_t_s = accident_json_number(text, origin, at(1), "t_s", m[1]);
+  }
+  const std::string num = "\\s*([-0-9.eE+]*)\\s*";
+  if (std::regex_search(text, m, std::regex("\"pos_ned_m\"\\s*:\\s*\\[" + num + "," + num + "," + num + "\\]"))) {
+    std::array<double, 3> p{};
+    for (size_t k = 0; k < 3; ++k) p[k] = accident_json_number(text, origin, at(k + 1), "pos_ned_m", m[k + 1]);
+    spec->genuine_pos_ned_m = p;
+  } else if (std::regex_search(text, m, std::regex("\"pos_ned_m\"\\s*:"))) {
+    accident_json_error(text, origin, at(0), "pos_ned_m", "expected [north, east, down] in metres");
+  }
+}
+
 void read_accident_json(const std::string& path, AccidentSpec* spec) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot read " + path);
   std::stringstream ss;
   ss << f.rdbuf();
-  const std::string text = ss.str();
-  std::smatch m;
-  if (std::regex_search(text, m, std::regex("\"accident\"\\s*:\\s*(true|false)"))) {
-    spec->recorded_happened = m[1] == "true";
-  }
-  if (std::regex_search(text, m, std::regex("\"kind\"\\s*:\\s*\"([^\"]*)\""))) {
-    spec->recorded_kind = m[1] == "none" ? "" : m[1].str();
-  }
-  if (std::regex_search(text, m, std::regex("\"t_s\"\\s*:\\s*([-0-9.eE+]+)"))) {
-    spec->recorded_t_s = std::stod(m[1]);
-  }
-  const std::string num = "\\s*([-0-9.eE+]+)\\s*";
-  if (std::regex_search(text, m, std::regex("\"pos_ned_m\"\\s*:\\s*\\[" + num + "," + num + "," + num + "\\]"))) {
-    spec->genuine_pos_ned_m = std::array<double, 3>{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
-  }
+  parse_accident_json(ss.str(), path, spec);
 }
 
 }  // namespace rvp::replay

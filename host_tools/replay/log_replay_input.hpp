@@ -32,8 +32,11 @@ ReplayInput replay_input_from_log(const rvp::logfile::LogFile& log, const rvp::c
 AccidentSpec accident_spec_from(const rvp::proto::Scenario& scenario);
 std::vector<rvp::fieldsim::ObstacleShape> obstacles_from_scenario(const rvp::proto::Environment& env);
 
-// Reads "accident", "kind", "t_s" of an accident.json written by `rvplayer fly` into spec.
-// Throws std::runtime_error if the file cannot be read.
+// Reads "accident", "kind", "t_s" and "pos_ned_m" of an accident.json written by `rvplayer fly`
+// into spec; keys that are absent leave spec unchanged. Throws std::runtime_error naming the file,
+// the line and the key if the file cannot be read or a present key's value is malformed.
 void read_accident_json(const std::string& path, AccidentSpec* spec);
+// The same on the file's text; `origin` names it in errors.
+void parse_accident_json(const std::string& text, const std::string& origin, AccidentSpec* spec);
 
 }  // namespace rvp::replay

@@ -38,3 +38,19 @@ target_link_libraries(onboard_log_fuzz PRIVATE rvp_core rvp_proto_host)
 target_include_directories(onboard_log_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(onboard_log_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(onboard_log_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# Model files (host_tools/logfile/model_file). Corpus: a byte 0x00 (binary) or 0x01 (text) followed
+# by a model of scripts/make_models.sh, e.g. `(printf '\0'; cat /tmp/models/quad.model) > corpus/q`.
+add_executable(model_file_fuzz model_file_fuzz.cpp ${CMAKE_SOURCE_DIR}/host_tools/logfile/model_file.cpp)
+target_link_libraries(model_file_fuzz PRIVATE rvp_core rvp_proto_host)
+target_include_directories(model_file_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(model_file_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(model_file_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# accident.json (host_tools/replay/log_replay_input). Corpus: accident.json files of `rvplayer fly`.
+# Its source is compiled into the target (instrumented); rvp_replay supplies the rest of the file's
+# dependencies.
+add_executable(accident_json_fuzz accident_json_fuzz.cpp ${CMAKE_SOURCE_DIR}/host_tools/replay/log_replay_input.cpp)
+target_link_libraries(accident_json_fuzz PRIVATE rvp_replay)
+target_compile_options(accident_json_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(accident_json_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

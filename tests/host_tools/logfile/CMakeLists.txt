@@ -3,3 +3,5 @@ rvp_add_gtest(host_tools_logfile_onboard_log_test SOURCES onboard_log_test.cpp
   LIBS rvp_onboard_log rvp_fieldsim rvp_warnings HOST_ONLY)
 target_compile_definitions(host_tools_logfile_onboard_log_test PRIVATE
   RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
+rvp_add_gtest(host_tools_logfile_model_file_test SOURCES model_file_test.cpp
+  LIBS rvp_logfile rvp_warnings HOST_ONLY)

@@ -1,0 +1,68 @@
+// accident.json (host_tools/replay/log_replay_input): the investigator's record of the genuine
+// accident. What `rvplayer fly` writes is read back; a malformed value is an error naming the
+// file, the line and the key, never a silent default.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "host_tools/replay/log_replay_input.hpp"
+
+namespace rvp::replay {
+namespace {
+
+const char* kFlown = R"({
+  "scenario": "p01_quad_square_vel_p",
+  "accident": true,
+  "kind": "oscillation",
+  "t_s": 23.4000,
+  "pos_ned_m": [30.145, 22.019, -9.984],
+  "final_pos_ned_m": [1, 2, 3]
+})";
+
+std::string error_of(const std::string& text) {
+  AccidentSpec s;
+  try {
+    parse_accident_json(text, "site/accident.json", &s);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AccidentJson, ReadsWhatFlyWrites) {
+  AccidentSpec s;
+  parse_accident_json(kFlown, "a.json", &s);
+  ASSERT_TRUE(s.recorded_happened.has_value());
+  EXPECT_TRUE(*s.recorded_happened);
+  EXPECT_EQ(s.recorded_kind, "oscillation");
+  EXPECT_DOUBLE_EQ(s.recorded_t_s, 23.4);
+  ASSERT_TRUE(s.genuine_pos_ned_m.has_value());
+  EXPECT_DOUBLE_EQ((*s.genuine_pos_ned_m)[0], 30.145);
+  EXPECT_DOUBLE_EQ((*s.genuine_pos_ned_m)[2], -9.984);
+}
+
+TEST(AccidentJson, NoAccidentLeavesTheRestUnset) {
+  AccidentSpec s;
+  parse_accident_json(R"({"accident": false, "kind": "none", "flown_s": 50.0})", "a.json", &s);
+  ASSERT_TRUE(s.recorded_happened.has_value());
+  EXPECT_FALSE(*s.recorded_happened);
+  EXPECT_EQ(s.recorded_kind, "");
+  EXPECT_FALSE(s.genuine_pos_ned_m.has_value());
+}
+
+TEST(AccidentJson, MalformedValuesNameFileLineAndKey) {
+  std::string e = error_of("{\n  \"accident\": true,\n  \"t_s\": 1e999\n}");
+  EXPECT_NE(e.find("site/accident.json:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"t_s\""), std::string::npos) << e;
+  e = error_of("{\"t_s\": -}");
+  EXPECT_NE(e.find("finite number"), std::string::npos) << e;
+  e = error_of("{\"t_s\": 1.5.2}");
+  EXPECT_NE(e.find("'1.5.2'"), std::string::npos) << e;
+  e = error_of("{\n\n\"accident\": yes}");
+  EXPECT_NE(e.find(":3: \"accident\": expected true or false"), std::string::npos) << e;
+  e = error_of("{\"pos_ned_m\": [1, 2]}");
+  EXPECT_NE(e.find("\"pos_ned_m\": expected [north, east, down]"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace rvp::replay
