@@ -1,5 +1,5 @@
 # tests for host_tools/fieldsim. Scenario files are read from the source tree.
-rvp_add_gtest(host_tools_fieldsim_plant_test SOURCES quad_plant_test.cpp wind_field_test.cpp
+rvp_add_gtest(host_tools_fieldsim_plant_test SOURCES quad_plant_test.cpp rover_plant_test.cpp wind_field_test.cpp
   LIBS rvp_fieldsim HOST_ONLY)
 rvp_add_gtest(host_tools_fieldsim_calibration_test SOURCES preflight_calibration_test.cpp
   LIBS rvp_fieldsim HOST_ONLY)
