@@ -74,6 +74,10 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std:
   return out;
 }
 
+// A what-if replay runs this long past the log's end: an accident avoided must not merely be
+// postponed beyond the log (a slower cruise speed reaches the same wide turn seconds later).
+constexpr double kWhatIfHorizon_s = 10.0;
+
 ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
                        const std::vector<size_t>& event_index) {
   ReplayPolicy p;
@@ -86,6 +90,11 @@ ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandida
     }
   }
   p.disturbances = c.disturbances;
+  // What-if semantics: a synchronisation removes the model's accumulated error (the vanilla
+  // replay's correction there) but does not put the vehicle back on the recorded path, which
+  // would undo the very change being tried (a tampered navigation gain's wide turn is re-imposed
+  // at every record).
+  p.sync_source = replay::SyncSource::kCorrection;
   return p;
 }
 
@@ -467,6 +476,8 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       for (const WhatIfConfig& c : cs) ps.push_back(policy_of(c, d.thresholds, d.event_index));
       replay::ReplayOptions ro = o.replay;
       ro.trace_every = 1u << 30;  // verdicts only
+      ro.corrections = &d.vanilla.corrections;
+      ro.extra_s = std::max(ro.extra_s, kWhatIfHorizon_s);
       const std::vector<ReplayOutcome> out = replay::replay_all(input, ps, ro, o.threads);
       std::vector<ReplayVerdict> v(out.size());
       for (size_t i = 0; i < out.size(); ++i) {

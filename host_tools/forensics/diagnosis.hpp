@@ -38,11 +38,13 @@ namespace rvp::forensics {
 
 // The log ends at the recorded accident (the vehicle stopped logging there), so a replay that
 // reaches the same accident state a few ticks later would run out of log first and be judged
-// "not reproduced". Every diagnosis replay therefore runs 1 s past the log's end (the held
-// disturbance, no further syncs): the tolerance on the accident's timing.
+// "not reproduced". Every diagnosis replay therefore runs 2 s past the log's end (the held
+// disturbance, no further syncs): the tolerance on the accident's timing, which must cover an
+// oscillation criterion's window (1 s in the suite) after the last record. (What-if replays of
+// the search run further still: kWhatIfHorizon_s in diagnosis.cpp.)
 inline replay::ReplayOptions diagnosis_replay_options() {
   replay::ReplayOptions o;
-  o.extra_s = 1.0;
+  o.extra_s = 2.0;
   return o;
 }
 

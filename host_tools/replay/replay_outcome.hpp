@@ -48,8 +48,9 @@ struct ReplayOutcome {
   // same kind (crash:* counts as one kind when the recorded kind is unknown). Unset when the
   // recorded accident is unknown.
   std::optional<bool> reproduced;
-  // Replay vs. recorded states before the recorded accident (or the end): the replayed state
-  // just before each state record's synchronisation against the record.
+  // Replay vs. recorded states before the recorded accident (or the end) and before the
+  // policy's first disabled or injected event (after it the what-if is meant to differ): the
+  // replayed state just before each state record's synchronisation against the record.
   TraceError pre_accident;
   bool normal_matched = false;  // pre_accident within ReplayOptions' tolerances
   std::vector<SyncCorrection> corrections;  // every synchronisation, in record order

@@ -43,8 +43,7 @@ struct SensorSources {
 //                trajectory. While the what-if's history equals the recording it is the same
 //                as kRecorded. Records after the vanilla replay ended (its accident) correct
 //                nothing. Body rates are not corrected (VirtualVehicle::correct).
-//                Not yet the default for the root-cause search: its safety-check what-ifs
-//                (rover blocked check) were validated with kRecorded only.
+//                The root-cause search's what-ifs use it (forensics/diagnosis.cpp).
 enum class SyncSource : uint8_t { kRecorded = 0, kCorrection = 1 };
 
 struct ReplayPolicy {

@@ -60,6 +60,19 @@ SyncCorrection correction(size_t record_index, const rvp::core::VehicleState& re
 }
 
 // One replay: owns every piece of mutable state (nothing is shared between replays).
+// The earliest time the policy's history departs from the recording by an event: its first
+// disabled or injected event. Normal operation is judged only before it - after it a what-if
+// vehicle is meant to differ (and, syncing by correction, does). Threshold, sensor and
+// disturbance changes act from the start: their whole pre-accident part is judged.
+uint64_t first_change_us(const ReplayInput& in, const ReplayPolicy& p) {
+  uint64_t t = UINT64_MAX;
+  for (int k : p.disabled_events) {
+    if (k >= 0 && static_cast<size_t>(k) < in.events.size()) t = std::min(t, in.events[static_cast<size_t>(k)].t_us);
+  }
+  for (const ReplayEvent& e : p.injected_events) t = std::min(t, e.t_us);
+  return t;
+}
+
 class ReplayRun {
  public:
   ReplayRun(const ReplayInput& in, const ReplayPolicy& p, const ReplayOptions& o)
@@ -81,6 +94,7 @@ class ReplayRun {
     recorded_t_end_us_ = in.accident.recorded_happened.value_or(false)
                              ? static_cast<uint64_t>(std::llround(in.accident.recorded_t_s * 1e6))
                              : in.t_end_us;
+    match_end_us_ = std::min(recorded_t_end_us_, first_change_us(in, p));
   }
 
   ReplayOutcome run();
@@ -123,6 +137,7 @@ class ReplayRun {
   RecordedSensors recorded_;
   bool synced_now_ = false;
   uint64_t recorded_t_end_us_ = 0;
+  uint64_t match_end_us_ = 0;  // normal operation is compared with the recording up to here
   TraceErrorAccumulator pre_acc_;
   ReplayOutcome out_;
 };
@@ -189,7 +204,7 @@ void ReplayRun::sync_states(uint64_t t_us) {
   synced_now_ = false;
   while (next_state_ < in_.states.size() && in_.states[next_state_].t_us <= t_us) {
     const StateSample& rec = in_.states[next_state_++];
-    if (rec.t_us <= recorded_t_end_us_ && state_count_ > 0) pre_acc_.add(vehicle_.state(), rec.state);
+    if (rec.t_us <= match_end_us_ && state_count_ > 0) pre_acc_.add(vehicle_.state(), rec.state);
     if (p_.state_sync && state_count_ % static_cast<uint64_t>(p_.sync_every) == 0) {
       if (by_correction_) {
         synced_now_ = apply_correction(next_state_ - 1) || synced_now_;

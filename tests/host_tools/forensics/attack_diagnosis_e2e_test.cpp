@@ -224,5 +224,24 @@ TEST(AttackDiagnosis, TamperedGainAmongLegitimateUpdatesIsTheRootCause) {
   expect_root_cause_is(d, tampered);
 }
 
+// The same on the rover, where the tampered gain acts slowly (a wide turn six seconds later):
+// the what-ifs must synchronise by correction (a recorded-state sync puts the rover back on the
+// tampered path at every record, so disabling the update changed nothing and a safety-check
+// threshold that stops the rover was reported instead), and must run past the log's end (with
+// the cruise-speed update disabled the accident only comes later, after the log stops).
+TEST(AttackDiagnosis, SlowActingTamperedGainOnTheRoverIsTheRootCause) {
+  const rvp::proto::Scenario sc = attack_case("p02_rover_zigzag_l1_period", 27.0);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const std::string tampered = tampered_param(sc);
+  ASSERT_FALSE(tampered.empty());
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  expect_root_cause_is(d, tampered);
+  for (const RootCauseSolution& s : d.search.minimal) {
+    EXPECT_TRUE(s.changed_thresholds.empty()) << "a threshold change is not the cause here: " << d.verdict;
+  }
+}
+
 }  // namespace
 }  // namespace rvp::forensics
