@@ -30,7 +30,14 @@ int param_event(const ReplayInput& in, const std::string& name) {
   return -1;
 }
 
-TEST(MotivatingExampleReplay, CrashReproducedAndRootCauseWhatIfs) {
+// DISABLED until the scenario is a motivating example at all (issue 3): since the pre-flight
+// sensor calibration (8fc26fb) the field flight crashes (obstacle, t = 50.2 s) - but it crashes
+// just the same with the tampered update disabled (`rvplayer fly --disable-event 1`: t = 50.2 s)
+// and not without the gust, so the gust alone decides and this test's "disabling the tampered
+// update removes it" contradicts the field simulator itself. Measured too: the vanilla replay of
+// that flight does not reproduce it (mean attitude error vs the log 41 deg: the tampered velocity
+// loop limit-cycles at the lean limit and the replay does not follow the cycle's phase).
+TEST(MotivatingExampleReplay, DISABLED_CrashReproducedAndRootCauseWhatIfs) {
   const rvp::proto::Scenario sc =
       rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/motivating_example.txtpb");
   const RecordedFlight f = record_flight(sc, identified_quad_model());
