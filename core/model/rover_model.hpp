@@ -16,16 +16,17 @@
 // into excitation. Its steady turn is r ≈ (k_str/c_r)·v·steering / (1 + (c_u/c_r)·v²) for small
 // κ: the kinematic bicycle v·δ/L at low speed, understeering at speed.
 //
-// v̄ is a soft floor, not max(|v_f|, v₀): the estimator's forward speed is noisy (sd ~0.035 m/s
+// v̄ is a soft floor, not max(|v_f|, v₀): the estimator's forward speed is noisy (sd 0.02-0.06 m/s
 // on the profile drives), and the stiff 1/v damping passes that noise straight into ṙ; the soft
 // form lowers that sensitivity (d(1/v̄)/dv by 28 % at 1 m/s) and makes the steering moment fade
 // smoothly to 0 at standstill (a stopped rover does not turn; it stays bounded). Held-out
 // yaw-acceleration R² on the acceptance drives (exploratory fits at a 0.02 s steering lag, with
-// the derivative filtering of model_evaluation.hpp): hard floor 0.942, soft 0.944, soft + c_s
-// 0.955; the identified model 0.954 (was 0.934). A lateral-slip state (dynamic bicycle on the
-// state's v_l) was measured and not adopted: the estimated v_l is dominated by the estimator's
-// heading error and its 5 Hz GPS sawtooth (error rms 0.05-0.14 m/s, more than the real slip), so
-// its fitted gain is ~0 and R² does not move; even the TRUE v_l adds <= 0.001.
+// the derivative filtering of model_evaluation.hpp, before the vehicle calibrated its sensors):
+// hard floor 0.942, soft 0.944, soft + c_s 0.955; the identified model 0.954 (was 0.934), 0.964
+// with the calibrated sensors. A lateral-slip state (dynamic bicycle on the state's v_l) was
+// measured and not adopted: the estimated v_l error (heading error, 5 Hz GPS sawtooth; rms
+// 0.05-0.14 m/s uncalibrated, 0.02-0.03 m/s calibrated) is as large as the real slip, so its
+// fitted gain stays small and R² does not rise (-0.001 calibrated); even the TRUE v_l adds <= 0.001.
 //
 // The NED velocity derivative follows from rotating the body accelerations and adding the
 // frame-rotation terms. Simpler than the field simulator's plant on purpose (no tyre force

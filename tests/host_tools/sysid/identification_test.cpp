@@ -181,8 +181,10 @@ TEST(QuadSysid, WindResidualTracksTheInjectedWindForce) {
 // steering lag of 0.02 s): the model side filtered like the differenced measurement 0.942, the
 // soft v̄ 0.944, the saturating-tyre fade c_s·κ³ 0.955. Fitted on these held-out drives
 // themselves (an oracle) the model reaches 0.962 (the previous structure, same filtering: 0.951).
-// Over six held-out calm drives (turns 101/103/105, steps 102/104/106) it is 0.935 (the speed-step
-// drives 0.89-0.93): short of 0.95 there, see README.
+// Those figures are from before the vehicle's sensor calibration (compass and accelerometer
+// offsets, f59306d/2dc4bd7 and their series); with it the estimated states are better: 0.964
+// here, 0.971 over six held-out calm drives (turns 101/103/105, steps 102/104/106; before the
+// calibration 0.935), the previous structure 0.949 / 0.950 (README).
 TEST(RoverSysid, HeldOutAccelerationsExplainedPerAxis) {
   const StateStats& s = rover().held_out_stats;
   std::printf("%s", format_report(rover().model, s, "held-out").c_str());
