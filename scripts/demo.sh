@@ -3,10 +3,12 @@
 # prove that core/'s model arithmetic is bit-identical on all three; then identify the vehicle
 # models from profile flights, fly verified attack cases of the suite with the on-board logger,
 # diagnose each accident from the log alone and print the verdict and the report's path.
-# The motivating example (scenarios/motivating_example.txtpb) does not crash reliably with the
-# current autopilot yet (scenarios/attacks/README.md); until it does, the cases flown are
-# DEMO_CASES (default: the rover's defective blocked check - the what-if search over events and
-# thresholds - and the quad's split-second gyro spoof - the spoofing analysis along the SCG).
+# The motivating example (scenarios/motivating_example.txtpb) does not yet crash only with both
+# the tampered gain and the gust (scenarios/attacks/README.md); until it does, the cases flown are
+# DEMO_CASES (default: the quad whose horizontal velocity gain is tampered among nine legitimate
+# updates, the rover whose L1 period is, the rover's defective blocked check - all three the
+# what-if search over events and thresholds - and the quad's split-second gyro spoof - the
+# spoofing analysis along the SCG).
 #
 # usage: scripts/demo.sh            (DEMO_CASES=c01_rover_crash_check scripts/demo.sh for one)
 set -eu
@@ -22,7 +24,7 @@ tests/cross/compare_outputs.sh build/host/tests/cross/golden_vectors \
 
 RVPLAYER=build/host/host_tools/cli/rvplayer
 OUT=${DEMO_OUT:-out/demo}
-CASES=${DEMO_CASES:-${DEMO_CASE:-c01_rover_crash_check s02_quad_short_spoof}}
+CASES=${DEMO_CASES:-${DEMO_CASE:-p01_quad_square_vel_p p02_rover_zigzag_l1_period c01_rover_crash_check s02_quad_short_spoof}}
 mkdir -p "$OUT"
 echo
 if [ ! -f "$OUT/models/quad.model" ] || [ ! -f "$OUT/models/rover.model" ]; then
