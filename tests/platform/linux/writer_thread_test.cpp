@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -63,8 +64,16 @@ TEST(WriterThread, DrainsRingIntoFileWithExactAccounting) {
                 [](void* ctx) noexcept {
                   auto* pr = static_cast<Producer*>(ctx);
                   uint8_t b[64];
-                  for (uint32_t i = 0; i < 30000; ++i) {
-                    const uint8_t kind = (i % 97u == 0u) ? 5 : (i % 50u == 0u ? 2 : 3);
+                  // Events at the ring's budgeted worst case (priority_ring.hpp: 40 events/s,
+                  // one every 25 ms of wall time), at least 16 of them: within the budget no
+                  // event may be lost however the scheduler delays the writer (short of a
+                  // 1.6 s stall). Faster events would test a rate the ring does not promise.
+                  using Clock = std::chrono::steady_clock;
+                  Clock::time_point next_event = Clock::now();
+                  for (uint32_t i = 0; i < 30000 || pr->produced[5] < 16; ++i) {
+                    const bool event_due = Clock::now() >= next_event;
+                    if (event_due) next_event += std::chrono::milliseconds(25);
+                    const uint8_t kind = event_due ? 5 : (i % 50u == 0u ? 2 : 3);
                     const Lane lane = kind == 5 ? Lane::kEvent : (kind == 2 ? Lane::kState : Lane::kBulk);
                     b[0] = kind;
                     std::memcpy(b + 1, &pr->produced[kind], 4);
