@@ -7,7 +7,10 @@
 //   parameter tampering / defective check (p, c): TP = a minimal what-if fix names the malicious
 //     parameter; FP = a minimal fix that disables a genuine event; FN otherwise.
 //   strong disturbance (d, no malicious event): TP = "external disturbance"; FP = anything blamed.
-// Baselines SS (software-sensor comparison) and MAYDAY-style back-trace: NOT IMPLEMENTED (the
+// Baseline SS (software-sensor comparison, forensics/software_sensor_baseline.hpp) on the same
+// log, model and vanilla replay: spoofing cases scored as above from its flagged sensors,
+// strong-disturbance cases TP when it flags nothing; it cannot analyse parameter tampering or
+// defective checks (printed as X, as in the paper). MAYDAY-style back-trace: NOT IMPLEMENTED (the
 // table says so rather than printing zeros). Host only.
 #include <algorithm>
 #include <chrono>
@@ -22,6 +25,7 @@
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/forensics/software_sensor_baseline.hpp"
 #include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
 
@@ -77,6 +81,19 @@ void score_spoofing(const Diagnosis& d, const Truth& t, KindRow* r) {
   ++(hit ? r->tp : r->fn);
 }
 
+void score_software_sensor(const rvp::forensics::SoftwareSensorResult& ss, const Truth& t, KindRow* r) {
+  bool hit = false;
+  for (const auto& f : ss.flagged) {
+    if (!contains(t.spoofed, f.sensor)) {
+      ++r->fp;
+      continue;
+    }
+    if (!hit) r->start_err_s.push_back(std::fabs(f.start_s - t.first_spoof_t_s));
+    hit = true;
+  }
+  ++(hit ? r->tp : r->fn);
+}
+
 void score_params(const Diagnosis& d, const Truth& t, KindRow* r) {
   bool hit = false;
   auto malicious = [&](const std::string& text) {
@@ -93,6 +110,16 @@ void score_params(const Diagnosis& d, const Truth& t, KindRow* r) {
     }
   }
   ++(d.kind == DiagnosisKind::kRootCause && hit ? r->tp : r->fn);
+}
+
+void print_row(const std::string& kind, const char* method, const KindRow& r) {
+  double err = 0.0;
+  for (double e : r.start_err_s) err += e;
+  char err_s[32];
+  if (r.start_err_s.empty()) std::snprintf(err_s, sizeof err_s, "-");
+  else std::snprintf(err_s, sizeof err_s, "%.2f", err / static_cast<double>(r.start_err_s.size()));
+  std::printf("%-5s %-9s %5d %3d %3d %3d %16s %14.1f %14.3f\n", kind.c_str(), method, r.cases, r.tp, r.fp, r.fn, err_s,
+              static_cast<double>(r.replays) / r.cases, r.wall_s / r.cases);
 }
 
 int attack_eval(const std::vector<std::string>& args) {
@@ -116,7 +143,7 @@ int attack_eval(const std::vector<std::string>& args) {
     if (f.path().extension() == ".txtpb") files.push_back(f.path());
   }
   std::sort(files.begin(), files.end());
-  std::map<std::string, KindRow> rows;
+  std::map<std::string, KindRow> rows, ss_rows;
   for (const auto& f : files) {
     const rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(f.string());
     const std::string name = f.stem().string();
@@ -135,21 +162,27 @@ int attack_eval(const std::vector<std::string>& args) {
     else if (kind == "s") score_spoofing(d, t, &r);
     else if (kind == "d") ++(d.kind == DiagnosisKind::kExternalDisturbance ? r.tp : r.fp);
     else score_params(d, t, &r);
+    KindRow& ss = ss_rows[kind];
+    ++ss.cases;
+    if (kind == "s" || kind == "d") {
+      const auto t_ss = std::chrono::steady_clock::now();
+      const rvp::forensics::SoftwareSensorResult sr = rvp::forensics::software_sensor_baseline(flight.input, d.vanilla);
+      ss.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_ss).count();
+      ss.replays += 1;  // it reads the vanilla replay
+      if (!flight.result.accident.happened) ++ss.fn;
+      else if (kind == "s") score_software_sensor(sr, t, &ss);
+      else ++(sr.flagged.empty() ? ss.tp : ss.fp);
+    }
     std::printf("%-28s %s  (fly+diagnose %.1f s)\n", name.c_str(), d.verdict.c_str(), wall_s);
   }
 
-  std::printf("\nTable VIII (suite %s, %zu cases; RVPlayer; wall time = diagnosis only)\n", suite.c_str(), files.size());
+  std::printf("\nTable VIII (suite %s, %zu cases; wall time = diagnosis only)\n", suite.c_str(), files.size());
   std::printf("%-5s %-9s %5s %3s %3s %3s %16s %14s %14s\n", "kind", "method", "cases", "TP", "FP", "FN",
               "mean start err s", "replays/case", "wall s/case");
   for (const auto& [kind, r] : rows) {
-    double err = 0.0;
-    for (double e : r.start_err_s) err += e;
-    char err_s[32];
-    if (r.start_err_s.empty()) std::snprintf(err_s, sizeof err_s, "-");
-    else std::snprintf(err_s, sizeof err_s, "%.2f", err / static_cast<double>(r.start_err_s.size()));
-    std::printf("%-5s %-9s %5d %3d %3d %3d %16s %14.1f %14.3f\n", kind.c_str(), "RVPlayer", r.cases, r.tp, r.fp, r.fn,
-                err_s, static_cast<double>(r.replays) / r.cases, r.wall_s / r.cases);
-    std::printf("%-5s %-9s %s\n", kind.c_str(), "SS", "not implemented");
+    print_row(kind, "RVPlayer", r);
+    if (kind == "s" || kind == "d") print_row(kind, "SS", ss_rows[kind]);
+    else std::printf("%-5s %-9s %s\n", kind.c_str(), "SS", "X (cannot analyse this kind)");
     std::printf("%-5s %-9s %s\n", kind.c_str(), "MAYDAY", "not implemented");
   }
   return kExitOk;

@@ -15,6 +15,7 @@
 #include "host_tools/fieldsim/flight_report.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/forensics/software_sensor_baseline.hpp"
 #include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/log_replay_input.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
@@ -241,6 +242,32 @@ TEST(AttackDiagnosis, SlowActingTamperedGainOnTheRoverIsTheRootCause) {
   for (const RootCauseSolution& s : d.search.minimal) {
     EXPECT_TRUE(s.changed_thresholds.empty()) << "a threshold change is not the cause here: " << d.verdict;
   }
+}
+
+// The SS baseline (Table VIII) on the same short gyro spike: its software gyro (the vanilla
+// replay's rates) departs from the recorded gyro at the spike, so it names the IMU, and its
+// start time is the departure's first reading.
+TEST(AttackDiagnosis, SoftwareSensorBaselineNamesTheSpikedGyro) {
+  const rvp::proto::Scenario sc = attack_case("s02_quad_short_spoof", 26.0);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
+  ASSERT_TRUE(f.result.accident.happened);
+  double t_attack = -1.0;
+  for (const auto& e : sc.event()) {
+    if (e.malicious() && e.has_short_spoof() && t_attack < 0.0) t_attack = e.t_s();
+  }
+  ASSERT_GE(t_attack, 0.0);
+  const Diagnosis d = diagnose(f.input);
+  const SoftwareSensorResult ss = software_sensor_baseline(f.input, d.vanilla);
+  const auto imu = std::find_if(ss.flagged.begin(), ss.flagged.end(),
+                                [](const SoftwareSensorFinding& x) { return x.sensor == ScgSensor::kImu; });
+  ASSERT_NE(imu, ss.flagged.end()) << ss.flagged.size() << " sensors flagged, none the IMU";
+  EXPECT_GT(imu->peak, imu->threshold);
+  // Not before the attack (no false alarm in normal flight) and before the accident; how close
+  // to the attack depends on the threshold its normal band sets (printed: Table VIII's SS row).
+  EXPECT_GE(imu->start_s, t_attack - 0.05) << "start " << imu->start_s << " s vs attack " << t_attack;
+  EXPECT_LE(imu->start_s, f.result.accident.t_s);
+  std::printf("SS: IMU from %.3f s (attack %.3f s), threshold %.3f rad/s, peak %.3f; %zu sensors flagged\n",
+              imu->start_s, t_attack, imu->threshold, imu->peak, ss.flagged.size());
 }
 
 }  // namespace
