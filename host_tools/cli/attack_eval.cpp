@@ -10,7 +10,9 @@
 // Baseline SS (software-sensor comparison, forensics/software_sensor_baseline.hpp) on the same
 // log, model and vanilla replay: spoofing cases scored as above from its flagged sensors,
 // strong-disturbance cases TP when it flags nothing; it cannot analyse parameter tampering or
-// defective checks (printed as X, as in the paper). MAYDAY-style back-trace: NOT IMPLEMENTED (the
+// defective checks (printed as X, as in the paper); its wall time is the pass over the vanilla
+// replay, whose own cost (one replay) is counted in its replays column. MAYDAY-style back-trace:
+// NOT IMPLEMENTED (the
 // table says so rather than printing zeros). Host only.
 #include <algorithm>
 #include <chrono>

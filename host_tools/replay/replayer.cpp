@@ -59,7 +59,6 @@ SyncCorrection correction(size_t record_index, const rvp::core::VehicleState& re
   return c;
 }
 
-// One replay: owns every piece of mutable state (nothing is shared between replays).
 // The earliest time the policy's history departs from the recording by an event: its first
 // disabled or injected event. Normal operation is judged only before it - after it a what-if
 // vehicle is meant to differ (and, syncing by correction, does). Threshold, sensor and
@@ -73,6 +72,7 @@ uint64_t first_change_us(const ReplayInput& in, const ReplayPolicy& p) {
   return t;
 }
 
+// One replay: owns every piece of mutable state (nothing is shared between replays).
 class ReplayRun {
  public:
   ReplayRun(const ReplayInput& in, const ReplayPolicy& p, const ReplayOptions& o)
