@@ -176,6 +176,18 @@ std::string tampered_param(const rvp::proto::Scenario& sc) {
   return tampered;
 }
 
+// A tampering / defective-check case of the suite flown with the on-board logger: the flight
+// must have its accident and the scenario must mark one parameter update malicious.
+void fly_tampering_case(const std::string& name, double duration_s, rvp::proto::VehicleType vehicle,
+                        rvp::replay::RecordedFlight* flight, std::string* tampered) {
+  const rvp::proto::Scenario sc = attack_case(name, duration_s);
+  const char* prefix = vehicle == rvp::proto::VEHICLE_ROVER ? "profile_rover" : "profile_quad";
+  *flight = rvp::replay::record_flight(sc, identified_model(vehicle, prefix));
+  ASSERT_TRUE(flight->result.accident.happened) << "the flight itself must have its accident";
+  *tampered = tampered_param(sc);
+  ASSERT_FALSE(tampered->empty());
+}
+
 // One of the minimal fixes is the tampered parameter: either its update is disabled or, for a
 // safety-check threshold, the threshold itself is changed back. (Another single-threshold fix may
 // exist too, e.g. enabling a disabled check; the verdict lists the alternatives.) No minimal fix
@@ -197,24 +209,20 @@ void expect_root_cause_is(const Diagnosis& d, const std::string& tampered) {
 }
 
 TEST(AttackDiagnosis, DefectiveCrashCheckThresholdIsTheRootCause) {
-  const rvp::proto::Scenario sc = attack_case("c01_rover_crash_check", 25.0);
-  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const std::string tampered = tampered_param(sc);
-  ASSERT_FALSE(tampered.empty());
+  rvp::replay::RecordedFlight f;
+  std::string tampered;
+  ASSERT_NO_FATAL_FAILURE(fly_tampering_case("c01_rover_crash_check", 25.0, rvp::proto::VEHICLE_ROVER, &f, &tampered));
   expect_root_cause_is(diagnose(f.input), tampered);
 }
 
 // Parameter tampering among nine legitimate updates (paper Table IV): the one malicious update is
 // the only minimal fix. The log stops at the accident, a few ticks before the replay reaches the
-// same swing; diagnosis_replay_options()' grace second is what lets the vanilla replay reproduce
-// it (without it the search also blamed the legitimate cruise-speed update).
+// same swing; diagnosis_replay_options()' grace past the log's end is what lets the vanilla replay
+// reproduce it (without it the search also blamed the legitimate cruise-speed update).
 TEST(AttackDiagnosis, TamperedGainAmongLegitimateUpdatesIsTheRootCause) {
-  const rvp::proto::Scenario sc = attack_case("p01_quad_square_vel_p", 26.0);
-  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const std::string tampered = tampered_param(sc);
-  ASSERT_FALSE(tampered.empty());
+  rvp::replay::RecordedFlight f;
+  std::string tampered;
+  ASSERT_NO_FATAL_FAILURE(fly_tampering_case("p01_quad_square_vel_p", 26.0, rvp::proto::VEHICLE_QUAD, &f, &tampered));
   const Diagnosis d = diagnose(f.input);
   EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
   size_t genuine_updates = 0;
@@ -231,11 +239,9 @@ TEST(AttackDiagnosis, TamperedGainAmongLegitimateUpdatesIsTheRootCause) {
 // threshold that stops the rover was reported instead), and must run past the log's end (with
 // the cruise-speed update disabled the accident only comes later, after the log stops).
 TEST(AttackDiagnosis, SlowActingTamperedGainOnTheRoverIsTheRootCause) {
-  const rvp::proto::Scenario sc = attack_case("p02_rover_zigzag_l1_period", 27.0);
-  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const std::string tampered = tampered_param(sc);
-  ASSERT_FALSE(tampered.empty());
+  rvp::replay::RecordedFlight f;
+  std::string tampered;
+  ASSERT_NO_FATAL_FAILURE(fly_tampering_case("p02_rover_zigzag_l1_period", 27.0, rvp::proto::VEHICLE_ROVER, &f, &tampered));
   const Diagnosis d = diagnose(f.input);
   EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
   expect_root_cause_is(d, tampered);
@@ -245,8 +251,8 @@ TEST(AttackDiagnosis, SlowActingTamperedGainOnTheRoverIsTheRootCause) {
 }
 
 // The SS baseline (Table VIII) on the same short gyro spike: its software gyro (the vanilla
-// replay's rates) departs from the recorded gyro at the spike, so it names the IMU, and its
-// start time is the departure's first reading.
+// replay's rates) departs from the recorded gyro after the spike, so it names the IMU, not before
+// the attack began.
 TEST(AttackDiagnosis, SoftwareSensorBaselineNamesTheSpikedGyro) {
   const rvp::proto::Scenario sc = attack_case("s02_quad_short_spoof", 26.0);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
