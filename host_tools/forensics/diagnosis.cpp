@@ -124,6 +124,8 @@ std::string root_cause_line(const Diagnosis& d) {
 constexpr double kAccidentXyTolM = 3.0;    // GPS horizontal noise + motion between readings
 constexpr double kAccidentZTolM = 3.0;     // baro / GPS vertical noise near the ground
 constexpr double kAccidentWindowS = 0.5;   // readings this close to the accident time
+constexpr double kGpsLagMaxS = 0.3;        // receiver latency allowed for (gps_vs_accident)
+constexpr int kGpsLagSteps = 6;
 constexpr double kHeightTolM = 3.0;        // two height sources over the flight
 constexpr double kDeadReckonWindowS = 2.0; // IMU dead reckoning from a verified fix
 constexpr double kDeadReckonStepS = 0.25;  // a window starts every step
@@ -319,9 +321,7 @@ class SpoofingAnalysis {
       if (t < t_acc_ - kAccidentWindowS || t > t_acc_ + kAccidentWindowS) continue;
       double err = -1.0;
       if (s == ScgSensor::kGps && r.has_gps && r.frame.gps.has_fix) {
-        const float* p = r.frame.gps.pos_ned_m;
-        err = xy ? std::hypot(static_cast<double>(p[0]) - g[0], static_cast<double>(p[1]) - g[1])
-                 : std::fabs(static_cast<double>(p[2]) - g[2]);
+        err = gps_vs_accident(r.frame.gps, t_acc_ - t, g, xy);
       } else if (s == ScgSensor::kBaro && r.has_baro) {
         err = std::fabs(static_cast<double>(r.frame.baro.alt_m) + g[2]);
       } else if (s == ScgSensor::kRangefinder && r.has_range && r.frame.range.healthy) {
@@ -336,6 +336,24 @@ class SpoofingAnalysis {
     c->evidence = std::string("recorded ") + sensor_name(s) + " vs genuine accident " + state + ": " + number(best) +
                   " m (tolerance " + number(c->tolerance) + " m)";
     return true;
+  }
+
+  // A GPS fix dt before the accident vs the genuine accident position: the fix moved on by its
+  // own velocity to the accident time. A receiver reports a position some latency old (unknown
+  // to the investigator, ~0.1-0.2 s for common receivers): a fast vehicle is metres further on, so
+  // the fix is compared at the best lag in [0, kGpsLagMaxS] rather than raising the tolerance for
+  // every case. The velocity is the receiver's own; a consistent spoofer shifts it too, so this
+  // does not move a spoofed fix back onto the genuine track.
+  static double gps_vs_accident(const rvp::core::GpsSample& gps, double dt, const std::array<double, 3>& g, bool xy) {
+    double best = -1.0;
+    for (int k = 0; k <= kGpsLagSteps; ++k) {
+      const double lead = dt + kGpsLagMaxS * k / kGpsLagSteps;
+      double p[3];
+      for (int i = 0; i < 3; ++i) p[i] = static_cast<double>(gps.pos_ned_m[i]) + static_cast<double>(gps.vel_ned_mps[i]) * lead;
+      const double e = xy ? std::hypot(p[0] - g[0], p[1] - g[1]) : std::fabs(p[2] - g[2]);
+      if (best < 0.0 || e < best) best = e;
+    }
+    return best;
   }
 
   // The data path of s alone vs the verified reference's on their shared fusion state.

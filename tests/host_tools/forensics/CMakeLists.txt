@@ -11,3 +11,9 @@ rvp_add_gtest(host_tools_attack_diagnosis_e2e_test
   LIBS rvp_diagnosis rvp_replay_eval rvp_sysid HOST_ONLY)
 target_compile_definitions(host_tools_attack_diagnosis_e2e_test PRIVATE RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_include_directories(host_tools_attack_diagnosis_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid)
+# The spoofing cases of the attack suite, one per spoofed sensor kind (issue 7, Table V).
+rvp_add_gtest(host_tools_spoofing_suite_e2e_test
+  SOURCES spoofing_suite_e2e_test.cpp ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid/profile_flights.cpp
+  LIBS rvp_diagnosis rvp_replay_eval rvp_sysid HOST_ONLY)
+target_compile_definitions(host_tools_spoofing_suite_e2e_test PRIVATE RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
+target_include_directories(host_tools_spoofing_suite_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid)

@@ -1,0 +1,91 @@
+// The spoofing cases of the attack suite end to end (issue 7, paper Table V), one test per spoofed
+// sensor kind: scenarios/attacks/sNN_*.txtpb flown with the on-board logger, diagnosed from its
+// log alone (+ a model identified by sysid from profile flights + the scenario's accident
+// definition), and the verdict checked against the scenario's own ground truth (the malicious
+// events before the accident): every spoofed sensor named by a check (not only conservatively),
+// no genuine sensor blamed by a check. Flights stop a few seconds past the verified accident.
+// The whole suite (with start-time errors and wall times) is `rvplayer eval attacks`.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/replay/recorded_flight.hpp"
+#include "host_tools/sysid/sysid_run.hpp"
+#include "tests/host_tools/sysid/profile_flights.hpp"
+
+namespace rvp::forensics {
+namespace {
+
+const rvp::core::LoggerModel& model_for(rvp::proto::VehicleType vehicle) {
+  auto identify = [](rvp::proto::VehicleType v, const std::string& prefix) {
+    rvp::sysid::SysidRequest r;
+    r.vehicle = v;
+    r.fit = {rvp::sysid::test::profile_dir(prefix + "_steps", 1, 30.0),
+             rvp::sysid::test::profile_dir(prefix + "_turns", 2, 30.0)};
+    return rvp::logfile::logger_model_from(rvp::sysid::run_sysid(r).file);
+  };
+  static const rvp::core::LoggerModel quad = identify(rvp::proto::VEHICLE_QUAD, "profile_quad");
+  static const rvp::core::LoggerModel rover = identify(rvp::proto::VEHICLE_ROVER, "profile_rover");
+  return vehicle == rvp::proto::VEHICLE_ROVER ? rover : quad;
+}
+
+struct SpoofCase {
+  const char* name;    // scenarios/attacks/<name>.txtpb
+  double duration_s;   // flight length: a few seconds past the verified accident
+};
+
+std::string describe(const Diagnosis& d) {
+  std::string s = d.verdict;
+  for (const ValidationStep& st : d.validation.steps) {
+    s += std::string("\n  ") + sensor_name(st.sensor) + (st.check.consistent ? " ok: " : " SPOOFED: ") + st.check.evidence;
+  }
+  return s;
+}
+
+class SpoofingSuite : public ::testing::TestWithParam<SpoofCase> {};
+
+TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
+  rvp::proto::Scenario sc =
+      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/" + GetParam().name + ".txtpb");
+  sc.set_duration_s(GetParam().duration_s);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  std::vector<ScgSensor> truth;
+  for (const auto& e : sc.event()) {
+    if (!e.malicious() || e.t_s() > f.result.accident.t_s) continue;
+    if (e.has_gradual_spoof()) truth.push_back(scg_sensor_of(e.gradual_spoof().sensor()));
+    if (e.has_short_spoof()) truth.push_back(scg_sensor_of(e.short_spoof().sensor()));
+  }
+  ASSERT_FALSE(truth.empty()) << "a spoofing case spoofs a sensor before its accident";
+
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_FALSE(d.vanilla_reproduced) << "a spoofed log cannot be replayed faithfully: " << describe(d);
+  EXPECT_EQ(d.kind, DiagnosisKind::kSpoofing) << describe(d);
+  for (ScgSensor want : truth) {
+    const bool named = std::any_of(d.spoofed.begin(), d.spoofed.end(),
+                                   [&](const SpoofedSensor& s) { return s.sensor == want && !s.conservative; });
+    EXPECT_TRUE(named) << sensor_name(want) << " not shown spoofed: " << describe(d);
+  }
+  for (const SpoofedSensor& s : d.spoofed) {
+    const bool spoofed = std::find(truth.begin(), truth.end(), s.sensor) != truth.end();
+    EXPECT_TRUE(spoofed || s.conservative) << "blames the genuine " << sensor_name(s.sensor) << ": " << describe(d);
+  }
+  std::printf("%s\n(%zu replays, %.2f s)\n", describe(d).c_str(), d.replays, d.wall_s);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Attacks, SpoofingSuite,
+    ::testing::Values(SpoofCase{"s01_quad_gradual_gps", 35.0}, SpoofCase{"s04_quad_gradual_baro", 36.0},
+                      SpoofCase{"s06_quad_gradual_range", 31.0}, SpoofCase{"s08_quad_gradual_accel", 36.0},
+                      SpoofCase{"s09_quad_gradual_compass", 42.0}, SpoofCase{"s10_rover_gradual_gps", 35.0},
+                      SpoofCase{"s11_rover_gradual_compass", 29.0}, SpoofCase{"s12_quad_gps_compass", 35.0}),
+    [](const ::testing::TestParamInfo<SpoofCase>& i) { return std::string(i.param.name); });
+
+}  // namespace
+}  // namespace rvp::forensics
