@@ -11,9 +11,13 @@
 // log, model and vanilla replay: spoofing cases scored as above from its flagged sensors,
 // strong-disturbance cases TP when it flags nothing; it cannot analyse parameter tampering or
 // defective checks (printed as X, as in the paper); its wall time is the pass over the vanilla
-// replay, whose own cost (one replay) is counted in its replays column. MAYDAY-style back-trace:
-// NOT IMPLEMENTED (the
-// table says so rather than printing zeros). Host only.
+// replay, whose own cost (one replay) is counted in its replays column. Baseline MAYDAY
+// (controller back-trace, forensics/mayday_baseline.hpp) on the flight's controller trace, the
+// instrumentation log MAYDAY needs on the vehicle: parameter-tampering cases TP when the blamed
+// controller's code region holds a malicious parameter (the paper counts a region as TP), FP when
+// it blames another controller, FN when it blames none; start-time error = |onset - first
+// malicious update|; it cannot analyse spoofing, defective checks or disturbances (X). Its log
+// cost is printed beside the on-board log's. Host only.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,6 +31,7 @@
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/forensics/mayday_baseline.hpp"
 #include "host_tools/forensics/software_sensor_baseline.hpp"
 #include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
@@ -49,6 +54,7 @@ struct Truth {
   std::vector<ScgSensor> spoofed;
   std::vector<std::string> params;
   double first_spoof_t_s = -1.0;
+  double first_param_t_s = -1.0;
 };
 
 // Malicious events before the accident (the flight ends there; later ones never happened).
@@ -56,7 +62,10 @@ Truth truth_of(const rvp::proto::Scenario& sc, double accident_t_s) {
   Truth t;
   for (const auto& e : sc.event()) {
     if (!e.malicious() || e.t_s() > accident_t_s) continue;
-    if (e.has_param_set()) t.params.push_back(e.param_set().name());
+    if (e.has_param_set()) {
+      t.params.push_back(e.param_set().name());
+      if (t.first_param_t_s < 0.0) t.first_param_t_s = e.t_s();
+    }
     rvp::proto::Sensor s = rvp::proto::SENSOR_UNKNOWN;
     if (e.has_short_spoof()) s = e.short_spoof().sensor();
     if (e.has_gradual_spoof()) s = e.gradual_spoof().sensor();
@@ -114,6 +123,17 @@ void score_params(const Diagnosis& d, const Truth& t, KindRow* r) {
   ++(d.kind == DiagnosisKind::kRootCause && hit ? r->tp : r->fn);
 }
 
+void score_mayday(const rvp::forensics::MaydayResult& m, const Truth& t, KindRow* r) {
+  if (!m.root) {
+    ++r->fn;
+    return;
+  }
+  bool owns = false;
+  for (const auto& p : t.params) owns = owns || rvp::forensics::mayday_region_owns(*m.root, p);
+  ++(owns ? r->tp : r->fp);
+  r->start_err_s.push_back(std::fabs(m.onset_s - t.first_param_t_s));
+}
+
 void print_row(const std::string& kind, const char* method, const KindRow& r) {
   double err = 0.0;
   for (double e : r.start_err_s) err += e;
@@ -145,7 +165,8 @@ int attack_eval(const std::vector<std::string>& args) {
     if (f.path().extension() == ".txtpb") files.push_back(f.path());
   }
   std::sort(files.begin(), files.end());
-  std::map<std::string, KindRow> rows, ss_rows;
+  std::map<std::string, KindRow> rows, ss_rows, mayday_rows;
+  double log_bytes = 0.0, mayday_bytes = 0.0;
   for (const auto& f : files) {
     const rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(f.string());
     const std::string name = f.stem().string();
@@ -175,7 +196,22 @@ int attack_eval(const std::vector<std::string>& args) {
       else if (kind == "s") score_software_sensor(sr, t, &ss);
       else ++(sr.flagged.empty() ? ss.tp : ss.fp);
     }
-    std::printf("%-28s %s  (fly+diagnose %.1f s)\n", name.c_str(), d.verdict.c_str(), wall_s);
+    std::string mayday_note;
+    if (kind == "p") {
+      KindRow& my = mayday_rows[kind];
+      ++my.cases;
+      const auto t_my = std::chrono::steady_clock::now();
+      const rvp::forensics::MaydayResult m =
+          rvp::forensics::mayday_baseline(flight.controllers, is_rover, flight.result.accident.t_s);
+      my.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_my).count();
+      if (!flight.result.accident.happened) ++my.fn;
+      else score_mayday(m, t, &my);
+      mayday_note = m.root ? std::string("; MAYDAY: ") + rvp::fieldsim::controller_name(*m.root) : "; MAYDAY: none";
+    }
+    const int floats = is_rover ? rvp::fieldsim::kMaydayFloatsPerTickRover : rvp::fieldsim::kMaydayFloatsPerTickCopter;
+    mayday_bytes += 4.0 * floats * static_cast<double>(flight.result.ticks);
+    log_bytes += 512.0 * flight.log.stats.sectors_read;  // the sectors the log used on the card
+    std::printf("%-28s %s%s  (fly+diagnose %.1f s)\n", name.c_str(), d.verdict.c_str(), mayday_note.c_str(), wall_s);
   }
 
   std::printf("\nTable VIII (suite %s, %zu cases; wall time = diagnosis only)\n", suite.c_str(), files.size());
@@ -185,8 +221,12 @@ int attack_eval(const std::vector<std::string>& args) {
     print_row(kind, "RVPlayer", r);
     if (kind == "s" || kind == "d") print_row(kind, "SS", ss_rows[kind]);
     else std::printf("%-5s %-9s %s\n", kind.c_str(), "SS", "X (cannot analyse this kind)");
-    std::printf("%-5s %-9s %s\n", kind.c_str(), "MAYDAY", "not implemented");
+    if (kind == "p") print_row(kind, "MAYDAY", mayday_rows[kind]);
+    else std::printf("%-5s %-9s %s\n", kind.c_str(), "MAYDAY", "X (cannot analyse this kind)");
   }
+  std::printf("\nlog space over the suite: on-board log %.0f KiB; MAYDAY's controller trace (references and\n"
+              "states of every controller, every tick, 4-byte floats) %.0f KiB = %.1fx\n",
+              log_bytes / 1024.0, mayday_bytes / 1024.0, log_bytes > 0.0 ? mayday_bytes / log_bytes : 0.0);
   return kExitOk;
 }
 

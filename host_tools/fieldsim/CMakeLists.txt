@@ -17,6 +17,7 @@ add_library(rvp_fieldsim STATIC
   autopilot_port.cpp
   flight_event.cpp
   flight_runner.cpp
+  controller_trace.cpp
   truth_trace_writer.cpp
   profile_trace_writer.cpp
   sensor_stream_writer.cpp

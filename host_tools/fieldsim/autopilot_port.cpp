@@ -35,6 +35,8 @@ class CopterPort final : public AutopilotPort {
   bool armed() const override { return ap_.armed(); }
   rvp::core::MissionProgress progress() const override { return ap_.mission_progress(); }
   const rvp::core::SafetyStatus& safety() const override { return ap_.safety(); }
+  const rvp::core::NavTarget& nav_target() const override { return ap_.target(); }
+  const rvp::core::AttitudeTarget& attitude_target() const override { return ap_.attitude_target(); }
   std::string mode_name() const override {
     switch (ap_.mode()) {
       case CopterMode::kAuto: return "AUTO";
@@ -75,6 +77,8 @@ class RoverPort final : public AutopilotPort {
   bool armed() const override { return ap_.armed(); }
   rvp::core::MissionProgress progress() const override { return ap_.mission_progress(); }
   const rvp::core::SafetyStatus& safety() const override { return ap_.safety(); }
+  const rvp::core::NavTarget& nav_target() const override { return ap_.target(); }
+  const rvp::core::AttitudeTarget& attitude_target() const override { return ap_.attitude_target(); }
   std::string mode_name() const override {
     switch (ap_.mode()) {
       case RoverMode::kAuto: return "AUTO";

@@ -34,6 +34,9 @@ class AutopilotPort {
   virtual rvp::core::MissionProgress progress() const = 0;
   virtual const rvp::core::SafetyStatus& safety() const = 0;
   virtual std::string mode_name() const = 0;
+  // The controllers' references of the last tick (what a MAYDAY-style instrumentation records).
+  virtual const rvp::core::NavTarget& nav_target() const = 0;
+  virtual const rvp::core::AttitudeTarget& attitude_target() const = 0;
 };
 
 std::unique_ptr<AutopilotPort> make_autopilot_port(rvp::proto::VehicleType vehicle);

@@ -309,6 +309,8 @@ FlightResult fly(const rvp::proto::Scenario& sc, const FlyOptions& opt, FlightOb
       r.frame = &frame;
       r.cmd = &cmd;
       r.estimate = &ap->estimate();
+      r.nav_target = &ap->nav_target();
+      r.attitude_target = &ap->attitude_target();
       r.wind_ned_mps = w;
       r.battery_v = quad ? quad_plant.battery_v() : 0.0;
       r.armed = ap->armed();

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/control/nav_target.hpp"
 #include "core/control/sensor_frame.hpp"
 #include "core/control/vehicle_state.hpp"
 #include "core/hil/hil_config.hpp"
@@ -57,6 +58,8 @@ struct TickRecord {
   const rvp::core::SensorFrame* frame = nullptr;  // what the autopilot read (after spoofing)
   const rvp::core::ActuatorCommand* cmd = nullptr;
   const rvp::core::VehicleState* estimate = nullptr;
+  const rvp::core::NavTarget* nav_target = nullptr;            // the controllers' references
+  const rvp::core::AttitudeTarget* attitude_target = nullptr;  // of this tick
   Eigen::Vector3d wind_ned_mps = Eigen::Vector3d::Zero();
   double battery_v = 0.0;
   bool armed = false;

@@ -81,6 +81,8 @@ class RecordingPort final : public AutopilotPort {
   rvp::core::MissionProgress progress() const override { return inner_->progress(); }
   const rvp::core::SafetyStatus& safety() const override { return inner_->safety(); }
   std::string mode_name() const override { return inner_->mode_name(); }
+  const rvp::core::NavTarget& nav_target() const override { return inner_->nav_target(); }
+  const rvp::core::AttitudeTarget& attitude_target() const override { return inner_->attitude_target(); }
 
  private:
   std::unique_ptr<AutopilotPort> inner_;

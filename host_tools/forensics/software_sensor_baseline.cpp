@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "host_tools/forensics/percentile.hpp"
 
 namespace rvp::forensics {
 namespace {
@@ -17,10 +20,7 @@ double normal_band(const std::vector<Residual>& r, double t0, double t1) {
   for (const Residual& x : r) {
     if (x.t_s >= t0 && x.t_s < t1) v.push_back(x.value);
   }
-  if (v.empty()) return 0.0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
+  return percentile(std::move(v), 0.99);
 }
 
 std::optional<SoftwareSensorFinding> judge(ScgSensor s, const std::vector<Residual>& r, double t_arm_s,

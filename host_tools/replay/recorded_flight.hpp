@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/logger/logger_model.hpp"
+#include "host_tools/fieldsim/controller_trace.hpp"
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/logfile/log_file.hpp"
 #include "host_tools/replay/replay_input.hpp"
@@ -19,6 +20,9 @@ struct RecordedFlight {
   rvp::logfile::LogFile log;
   ReplayInput input;               // accident spec from the scenario + the flight's accident
   std::vector<StateSample> truth;  // every tick: truth position, velocity, attitude, rates
+  // Every tick: the controllers' tracking errors, as a MAYDAY-style instrumentation would log
+  // them on the vehicle (for the MAYDAY baseline only; RVPlayer never reads it).
+  std::vector<rvp::fieldsim::ControllerSample> controllers;
 };
 
 // Flies `scenario` with `options` (options.tap is replaced by the logger). Throws on failure.

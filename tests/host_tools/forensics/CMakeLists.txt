@@ -5,6 +5,7 @@ rvp_add_gtest(host_tools_forensics_test
   LIBS rvp_forensics HOST_ONLY)
 rvp_add_gtest(host_tools_diagnosis_report_test SOURCES diagnosis_report_test.cpp
   LIBS rvp_diagnosis_report rvp_proto_host HOST_ONLY)
+rvp_add_gtest(host_tools_mayday_baseline_test SOURCES mayday_baseline_test.cpp LIBS rvp_diagnosis HOST_ONLY)
 # Attack-suite cases end to end (field simulator + on-board logger + sysid + diagnosis).
 rvp_add_gtest(host_tools_attack_diagnosis_e2e_test
   SOURCES attack_diagnosis_e2e_test.cpp ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid/profile_flights.cpp
