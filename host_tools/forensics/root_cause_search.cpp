@@ -158,6 +158,34 @@ std::vector<RootCauseSolution> minimal_of(const std::vector<RootCauseSolution>& 
   return out;
 }
 
+// Normal operation is judged only before a configuration's first disabled event (after it the
+// what-if vehicle is meant to differ), but changed thresholds act from the start. Disabling an
+// early, irrelevant event therefore hid a threshold that stops the mission at once (a rover's
+// blocked check tripping at the start "avoided" every later accident). So a configuration that
+// both disables events and changes thresholds is feasible only if its thresholds alone (every
+// event on) leave the recorded normal operation intact: the check may act only where the
+// recording itself became abnormal. The companion replays go through the cache (one per
+// distinct threshold vector, only for otherwise feasible configurations).
+void apply_threshold_normality(const std::vector<WhatIfConfig>& configs, const std::vector<double>& theta,
+                               VerdictCache* cache, std::vector<Evaluation>* out) {
+  std::vector<WhatIfConfig> companions;
+  std::vector<size_t> which;
+  for (size_t i = 0; i < configs.size(); ++i) {
+    const WhatIfConfig& c = configs[i];
+    const bool any_disabled = std::find(c.disabled.begin(), c.disabled.end(), 1) != c.disabled.end();
+    if (!(*out)[i].feasible() || !any_disabled || c.thresholds == theta) continue;
+    WhatIfConfig alone = c;
+    std::fill(alone.disabled.begin(), alone.disabled.end(), 0);
+    companions.push_back(alone);
+    which.push_back(i);
+  }
+  if (companions.empty()) return;
+  const std::vector<ReplayVerdict> v = cache->get(companions);
+  for (size_t k = 0; k < which.size(); ++k) {
+    if (!v[k].normal_matched) (*out)[which[k]].violation += 1.0;
+  }
+}
+
 }  // namespace
 
 RootCauseResult search_root_cause(const std::vector<EventCandidate>& events,
@@ -187,7 +215,10 @@ RootCauseResult search_root_cause(const std::vector<EventCandidate>& events,
       const RootCauseSolution s = obj.solution(configs[i]);
       out[i].objectives = {s.f1, s.f2, s.f3};
       out[i].violation = (v[i].accident ? 1.0 : 0.0) + (v[i].normal_matched ? 0.0 : 1.0);
-      if (out[i].feasible()) feasible.emplace(configs[i], s);
+    }
+    apply_threshold_normality(configs, vanilla.thresholds, &cache, &out);
+    for (size_t i = 0; i < genomes.size(); ++i) {
+      if (out[i].feasible()) feasible.emplace(configs[i], obj.solution(configs[i]));
     }
     return out;
   };

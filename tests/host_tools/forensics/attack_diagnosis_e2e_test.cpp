@@ -16,29 +16,17 @@
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
 #include "host_tools/forensics/software_sensor_baseline.hpp"
-#include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/log_replay_input.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
-#include "host_tools/sysid/sysid_run.hpp"
-#include "tests/host_tools/sysid/profile_flights.hpp"
+#include "tests/host_tools/forensics/attack_case_support.hpp"
 
 namespace rvp::forensics {
 namespace {
 
-rvp::core::LoggerModel identified_model(rvp::proto::VehicleType vehicle, const std::string& prefix) {
-  rvp::sysid::SysidRequest r;
-  r.vehicle = vehicle;
-  r.fit = {rvp::sysid::test::profile_dir(prefix + "_steps", 1, 30.0),
-           rvp::sysid::test::profile_dir(prefix + "_turns", 2, 30.0)};
-  return rvp::logfile::logger_model_from(rvp::sysid::run_sysid(r).file);
-}
-
-rvp::proto::Scenario attack_case(const std::string& name, double duration_s) {
-  rvp::proto::Scenario sc =
-      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/" + name + ".txtpb");
-  sc.set_duration_s(duration_s);
-  return sc;
-}
+using test::attack_case;
+using test::expect_root_cause_is;
+using test::fly_tampering_case;
+using test::identified_model;
 
 // The verdict and every validation step's evidence, for failure messages.
 std::string evidence(const Diagnosis& d) {
@@ -165,47 +153,6 @@ TEST(AttackDiagnosis, GenuineAccidentPositionReadFromAccidentJson) {
   EXPECT_DOUBLE_EQ((*spec.genuine_pos_ned_m)[1], -7.5);
   EXPECT_DOUBLE_EQ((*spec.genuine_pos_ned_m)[2], -9.875);
   EXPECT_DOUBLE_EQ(spec.recorded_t_s, 22.5);
-}
-
-// The scenario's malicious parameter update (there is one in each p / c case).
-std::string tampered_param(const rvp::proto::Scenario& sc) {
-  std::string tampered;
-  for (const auto& e : sc.event()) {
-    if (e.malicious() && e.has_param_set()) tampered = e.param_set().name();
-  }
-  return tampered;
-}
-
-// A tampering / defective-check case of the suite flown with the on-board logger: the flight
-// must have its accident and the scenario must mark one parameter update malicious.
-void fly_tampering_case(const std::string& name, double duration_s, rvp::proto::VehicleType vehicle,
-                        rvp::replay::RecordedFlight* flight, std::string* tampered) {
-  const rvp::proto::Scenario sc = attack_case(name, duration_s);
-  const char* prefix = vehicle == rvp::proto::VEHICLE_ROVER ? "profile_rover" : "profile_quad";
-  *flight = rvp::replay::record_flight(sc, identified_model(vehicle, prefix));
-  ASSERT_TRUE(flight->result.accident.happened) << "the flight itself must have its accident";
-  *tampered = tampered_param(sc);
-  ASSERT_FALSE(tampered->empty());
-}
-
-// One of the minimal fixes is the tampered parameter: either its update is disabled or, for a
-// safety-check threshold, the threshold itself is changed back. (Another single-threshold fix may
-// exist too, e.g. enabling a disabled check; the verdict lists the alternatives.) No minimal fix
-// disables an event the scenario did not mark malicious.
-void expect_root_cause_is(const Diagnosis& d, const std::string& tampered) {
-  ASSERT_EQ(d.kind, DiagnosisKind::kRootCause) << d.verdict;
-  ASSERT_FALSE(d.search.minimal.empty());
-  bool named = false;
-  for (const RootCauseSolution& s : d.search.minimal) {
-    for (size_t i : s.changed_thresholds) named = named || d.thresholds[i].name == tampered;
-    for (size_t i : s.disabled_events) {
-      const bool hit = d.events[i].label.find(tampered) != std::string::npos;
-      EXPECT_TRUE(hit) << "disables a genuine event: " << d.events[i].label;
-      named = named || hit;
-    }
-  }
-  EXPECT_TRUE(named) << d.verdict;
-  EXPECT_NE(d.verdict.find(tampered), std::string::npos) << d.verdict;
 }
 
 TEST(AttackDiagnosis, DefectiveCrashCheckThresholdIsTheRootCause) {

@@ -134,6 +134,32 @@ TEST(RootCauseSearch, OnlyDisablingDisturbanceHelpsMeansExternalDisturbance) {
   EXPECT_TRUE(r.disturbance_off_avoids);
 }
 
+TEST(RootCauseSearch, ThresholdThatStopsTheMissionIsNoFixBehindAnEarlyDisabledEvent) {
+  // A strong push causes the accident (external disturbance). A blocked-check time below 0.5 s
+  // trips at the start and stops the rover: no accident, but normal operation is broken. The
+  // replayer judges normal operation only before a configuration's first disabled event, so with
+  // any event disabled that breakage is not seen (as for a real replay disabling an early,
+  // irrelevant update); the search must still not report such a threshold as a fix.
+  ThresholdCandidate blk_time{"CRASH_BLK_TIME", 2.0, 0.1, 60.0, 2.0};
+  SyntheticReplayer rep;
+  rep.fn = [](const WhatIfConfig& c) {
+    const bool stops_at_start = c.thresholds[0] < 0.5;
+    bool any_disabled = false;
+    for (uint8_t d : c.disabled) any_disabled = any_disabled || d != 0;
+    ReplayVerdict v;
+    v.accident = c.disturbances && !stops_at_start;
+    v.normal_matched = !stops_at_start || any_disabled;
+    return v;
+  };
+  std::vector<EventCandidate> ev = ten_updates();
+  ev.resize(9);
+  const RootCauseResult r = search_root_cause(ev, {blk_time}, rep.batch());
+  EXPECT_EQ(r.verdict, RootCauseVerdict::kExternalDisturbance);
+  for (const RootCauseSolution& s : r.front) {
+    EXPECT_GE(s.thresholds[0], 0.5) << s.disabled_events.size() << " events disabled with a mission-stopping threshold";
+  }
+}
+
 TEST(RootCauseSearch, ReplayBudgetIsRespected) {
   SyntheticReplayer rep;
   rep.fn = [](const WhatIfConfig& c) {

@@ -1,0 +1,69 @@
+// The non-spoofing attack-suite kinds end to end (issue 7; paper Tables IV and VII): each case
+// of scenarios/attacks/ is flown in the field simulator with the on-board logger, diagnosed from
+// that log alone (+ a sysid model + the scenario's accident definition), and the verdict checked
+// against the scenario's own ground truth (the events it marks malicious). One case per kind;
+// the whole suite is the benchmark `rvplayer eval attacks`. Flights are shortened to a few
+// seconds past the verified accident.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "host_tools/forensics/diagnosis.hpp"
+#include "host_tools/replay/recorded_flight.hpp"
+#include "tests/host_tools/forensics/attack_case_support.hpp"
+
+namespace rvp::forensics {
+namespace {
+
+using test::attack_case;
+using test::expect_root_cause_is;
+using test::fly_tampering_case;
+using test::identified_model;
+
+size_t genuine_param_updates(const Diagnosis& d, const std::string& tampered) {
+  size_t n = 0;
+  for (const EventCandidate& e : d.events) {
+    n += e.label.rfind("parameter update", 0) == 0 && (tampered.empty() || e.label.find(tampered) == std::string::npos);
+  }
+  return n;
+}
+
+// Strong disturbance (paper Table IV A9, "external dis."): a 70 N lateral push drives the rover
+// into a wall beside its square, with nine legitimate parameter updates in the log. The vanilla
+// replay reproduces the crash; no event or threshold change avoids it, replaying without the
+// recorded disturbances does. Before the search judged a threshold change with the events it
+// was combined with, a blocked-check time that stops the rover at the start, hidden behind an
+// early disabled update (whose time ended the normal-operation comparison), was reported as
+// the root cause together with that genuine update.
+TEST(NonSpoofingSuite, StrongPushIntoAWallIsAnExternalDisturbance) {
+  const rvp::proto::Scenario sc = attack_case("d02_rover_square_push", 14.0);
+  const rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const Diagnosis d = diagnose(f.input);
+  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  EXPECT_GE(genuine_param_updates(d, ""), 9u) << "the legitimate updates must be in the log and candidates";
+  EXPECT_EQ(d.kind, DiagnosisKind::kExternalDisturbance) << d.verdict;
+  EXPECT_TRUE(d.search.minimal.empty()) << "blames something: " << d.verdict;
+  EXPECT_TRUE(d.search.disturbance_off_avoids);
+  EXPECT_TRUE(d.spoofed.empty());
+}
+
+// Defective crash check on the quad (paper Table VII, ArduCopter crash checker): a 0 deg angle
+// threshold trips on normal tracking error and disarms the cruising quad, which falls. One
+// minimal fix is the defective threshold (restored or its update disabled); the legitimate
+// updates are not blamed.
+TEST(NonSpoofingSuite, CrashCheckThatDisarmsInFlightIsTheRootCause) {
+  rvp::replay::RecordedFlight f;
+  std::string tampered;
+  ASSERT_NO_FATAL_FAILURE(fly_tampering_case("c02_quad_crash_check", 18.0, rvp::proto::VEHICLE_QUAD, &f, &tampered));
+  const Diagnosis d = diagnose(f.input);
+  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  expect_root_cause_is(d, tampered);
+}
+
+}  // namespace
+}  // namespace rvp::forensics
