@@ -133,7 +133,14 @@ constexpr double kDeadReckonXyTolM = 4.0;
 constexpr double kDeadReckonZTolM = 3.0;
 constexpr double kYawTolRad = 20.0 * 3.14159265358979323846 / 180.0;  // compass offset ±6° + gyro yaw drift
 constexpr double kGuardS = 1.0;            // an impact accident itself is not compared
-constexpr double kStartSmoothS = 0.6;      // second-derivative smoothing (start_time.hpp)
+// Second-derivative smoothing (start_time.hpp), several scales: a slow ramp (0.03 gauss/s of
+// compass offset) needs a long window to stand out of the noise, an onset 2 s before the accident
+// (short spoofing) a short one, since the analysis stops a smoothing edge before the accident.
+constexpr double kStartSmoothS[] = {1.0, 1.5, 2.0};
+// An onset is an excursion beyond median + kStartSigma robust sigmas of |surge|; no threshold
+// relative to the largest peak: what the spoof does to the vehicle later (a spin, a crash
+// manoeuvre) is far larger than its onset and would hide it.
+constexpr double kStartSigma = 6.0;
 
 using rvp::core::EstimatorSources;
 
@@ -205,39 +212,152 @@ class SpoofingAnalysis {
     return c;
   }
 
-  // The replay error between spoofed sensor s and a verified sensor sharing a fusion state,
-  // for the second-derivative analysis (Eq. 7-15): the GPS readings vs IMU-only dead reckoning
-  // (from the arming) on pos_xy, baro vs GPS height on pos_z, compass vs gyro yaw.
-  void start_time_curve(ScgSensor s, const std::vector<ScgSensor>& verified, std::vector<double>* t,
-                        std::vector<double>* e) {
+  // Replay-error curves between spoofed sensor s and a sensor not shown spoofed that shares a
+  // fusion state with it, for the second-derivative analysis (Eq. 7-15), signed and one per axis
+  // (a norm or |x| adds kinks of its own where a component crosses zero):
+  //  - GPS vs the IMU's own track (Eq. 7-10), north and east: e = d - double integral of b.
+  //    The track is the IMU alone from the arming (state_replay.hpp imu_track: gyro attitude).
+  //  - IMU vs GPS, one order down: GPS velocity differences vs the IMU's earth-frame acceleration.
+  //    The IMU measures the second derivative, so its spoofed offset (a ramp for gradual spoofing)
+  //    sits in e itself and its onset is a kink of e, as a GPS drag's is of the position error.
+  //  - baro / rangefinder vs the other height sources; compass heading vs the gyro-propagated yaw.
+  // The IMU is a usable reference for GPS unless shown spoofed: on the rover nothing else can
+  // verify it, and the start time is then stated under the assumption that it is genuine.
+  struct Curve {
+    std::vector<double> t, e;
+  };
+  std::vector<Curve> start_time_curves(ScgSensor s, const std::vector<ScgSensor>& verified,
+                                       const std::vector<ScgSensor>& spoofed) {
     auto has = [&](ScgSensor x) { return std::find(verified.begin(), verified.end(), x) != verified.end(); };
-    if ((s == ScgSensor::kGps && has(ScgSensor::kImu)) || (s == ScgSensor::kImu && has(ScgSensor::kGps))) {
-      StateReplayOptions o;
-      o.sources = only({});
-      o.anchor = only({ScgSensor::kGps, ScgSensor::kBaro});
-      o.restrict_from_s = t_arm_;
-      o.t_end_s = t_cmp_end_;
-      o.sample_every_s = 0.0;
-      const std::vector<StateReplaySample> dr = replay_state(in_, o);
+    auto clean = [&](ScgSensor x) { return std::find(spoofed.begin(), spoofed.end(), x) == spoofed.end(); };
+    std::vector<Curve> out;
+    if (s == ScgSensor::kGps && clean(ScgSensor::kImu)) {
+      const std::vector<StateReplaySample> tr = imu_track(in_, sources_without(spoofed), t_cmp_end_);
       ++replays;
-      // At the GPS reading times (no interpolation between noisy fixes).
+      out.resize(2);
       size_t j = 0;
       for (const Reading& g : readings(ScgSensor::kGps)) {
-        if (!in_span(g.t)) continue;
-        while (j + 1 < dr.size() && dr[j + 1].t_s <= g.t) ++j;
-        if (dr.empty() || dr[j].t_s > g.t) continue;
-        t->push_back(g.t);
-        e->push_back(std::hypot(dr[j].pos_ned_m[0] - g.p[0], dr[j].pos_ned_m[1] - g.p[1]));
+        const double t_true = g.t - gps_delay_s_;  // the fix is that old
+        if (!in_span(g.t) || tr.empty() || t_true < tr.front().t_s) continue;
+        while (j + 1 < tr.size() && tr[j + 1].t_s <= t_true) ++j;
+        for (size_t k = 0; k < 2; ++k) {
+          out[k].t.push_back(t_true);
+          out[k].e.push_back(g.p[k] - tr[j].pos_ned_m[k]);
+        }
       }
-    } else if (s == ScgSensor::kCompass && has(ScgSensor::kImu)) {
-      yaw_curve(t, e);
-      replays += 2;
-    } else if ((s == ScgSensor::kBaro && has(ScgSensor::kGps)) || (s == ScgSensor::kGps && has(ScgSensor::kBaro))) {
-      reading_curve(readings(s), readings(s == ScgSensor::kBaro ? ScgSensor::kGps : ScgSensor::kBaro), t, e);
+    } else if (s == ScgSensor::kImu && has(ScgSensor::kGps)) {
+      out = imu_vs_gps_accel(spoofed);
+    } else if (s == ScgSensor::kCompass && clean(ScgSensor::kImu)) {
+      out.push_back(heading_curve(spoofed));
+    } else if (s == ScgSensor::kBaro || s == ScgSensor::kRangefinder) {
+      for (ScgSensor v : {ScgSensor::kBaro, ScgSensor::kGps}) {
+        if (v != s && has(v)) { out.push_back(height_curve(s, v)); break; }
+      }
     }
+    return out;
   }
 
  private:
+  // The aiding sensors not shown spoofed (the IMU is the filter's input, always on).
+  static EstimatorSources sources_without(const std::vector<ScgSensor>& spoofed) {
+    EstimatorSources on = only({ScgSensor::kGps, ScgSensor::kBaro, ScgSensor::kCompass, ScgSensor::kRangefinder});
+    for (ScgSensor x : spoofed) {
+      if (x == ScgSensor::kGps) on.gps = false;
+      if (x == ScgSensor::kBaro) on.baro = false;
+      if (x == ScgSensor::kCompass) on.mag = false;
+      if (x == ScgSensor::kRangefinder) on.rangefinder = false;
+    }
+    return on;
+  }
+
+  // GPS velocity differences vs the mean earth-frame IMU acceleration (the IMU track's: bias
+  // frozen at the arming) over the same (delayed) interval, north / east / down.
+  std::vector<Curve> imu_vs_gps_accel(const std::vector<ScgSensor>& spoofed) {
+    const std::vector<StateReplaySample> rp = imu_track(in_, sources_without(spoofed), t_cmp_end_);
+    ++replays;
+    std::vector<Curve> out(3);
+    double t_prev = -1.0, v_prev[3] = {0.0, 0.0, 0.0};
+    size_t j = 0;
+    for (const replay::RawSensorSample& r : in_.raw_sensors) {
+      if (!r.has_gps || !r.frame.gps.fresh || !r.frame.gps.has_fix) continue;
+      const double t = static_cast<double>(r.t_us) * 1e-6;
+      const float* v = r.frame.gps.vel_ned_mps;
+      if (t_prev >= 0.0 && in_span(t) && t > t_prev) {
+        const double a0 = t_prev - gps_delay_s_, a1 = t - gps_delay_s_;
+        double sum[3] = {0.0, 0.0, 0.0};
+        size_t n = 0;
+        while (j < rp.size() && rp[j].t_s < a0) ++j;
+        for (size_t k = j; k < rp.size() && rp[k].t_s < a1; ++k, ++n) {
+          for (int i = 0; i < 3; ++i) sum[i] += rp[k].accel_ned_mps2[i];
+        }
+        if (n > 0) {
+          for (size_t i = 0; i < 3; ++i) {
+            out[i].t.push_back(0.5 * (a0 + a1));
+            out[i].e.push_back((static_cast<double>(v[i]) - v_prev[i]) / (t - t_prev) - sum[i] / static_cast<double>(n));
+          }
+        }
+      }
+      t_prev = t;
+      for (int i = 0; i < 3; ++i) v_prev[i] = v[i];
+    }
+    return out;
+  }
+
+  // The recorded compass's heading vs the yaw of the filter without the compass (gyro-propagated),
+  // at every fresh compass reading.
+  Curve heading_curve(const std::vector<ScgSensor>& spoofed) {
+    StateReplayOptions o;
+    o.sources = sources_without(spoofed);
+    o.sources.mag = false;
+    o.t_end_s = t_cmp_end_;
+    o.sample_every_s = 0.0;
+    const std::vector<StateReplaySample> rp = replay_state(in_, o);
+    ++replays;
+    Curve c;
+    for (const StateReplaySample& x : rp) {
+      if (!in_span(x.t_s) || std::isnan(x.mag_heading_rad)) continue;
+      const double d = wrap_pi(x.mag_heading_rad - x.euler_rad[2]);
+      c.t.push_back(x.t_s);  // unwrapped: a jump of 2 pi is no onset
+      c.e.push_back(c.e.empty() ? d : c.e.back() + wrap_pi(d - c.e.back()));
+    }
+    return c;
+  }
+
+  // Height of s (baro, or the rangefinder tilt-corrected by the filter's attitude) minus v's
+  // (baro, or GPS read gps_delay_s_ later: a fix is that old), z down, at s's readings.
+  Curve height_curve(ScgSensor s, ScgSensor v) {
+    const std::vector<Reading> ref = readings(v);
+    const double lag = v == ScgSensor::kGps ? gps_delay_s_ : 0.0;
+    std::vector<Reading> mine;
+    if (s == ScgSensor::kBaro) {
+      mine = readings(s);
+    } else {
+      StateReplayOptions ro;
+      ro.sources = only({v});
+      ro.t_end_s = t_cmp_end_;
+      const std::vector<StateReplaySample> att = replay_state(in_, ro);
+      ++replays;
+      size_t k = 0;
+      for (const replay::RawSensorSample& x : in_.raw_sensors) {
+        if (!x.has_range || !x.frame.range.fresh || !x.frame.range.healthy || att.empty()) continue;
+        Reading m;
+        m.t = static_cast<double>(x.t_us) * 1e-6;
+        while (k + 1 < att.size() && att[k + 1].t_s <= m.t) ++k;
+        m.p[2] = -static_cast<double>(x.frame.range.dist_m) * std::cos(att[k].euler_rad[0]) * std::cos(att[k].euler_rad[1]);
+        mine.push_back(m);
+      }
+    }
+    Curve c;
+    size_t j = 0;
+    for (const Reading& m : mine) {
+      double p[3];
+      if (!in_span(m.t) || !at(ref, m.t + lag, &j, p)) continue;
+      c.t.push_back(m.t);
+      c.e.push_back(m.p[2] - p[2]);
+    }
+    return c;
+  }
+
   // GPS position, baro height (z = -alt) or rangefinder height (z = -range, uncorrected).
   std::vector<Reading> readings(ScgSensor s) const {
     std::vector<Reading> out;
@@ -421,12 +541,15 @@ class SpoofingAnalysis {
   double t_cmp_end_ = 0.0;
   double guard_s_ = 0.0;
   double t_arm_ = 0.0;
+  double gps_delay_s_ = rvp::core::EstimatorConfig{}.gps_delay_s;  // GPS_DELAY_MS, as the vehicle's filter
 };
 
 // The start-time analysis of a replay error curve that ends at the compared span's end.
-StartTimeOptions start_options(double guard_s) {
+StartTimeOptions start_options(double guard_s, double smooth_s) {
   StartTimeOptions o;
-  o.smooth_s = kStartSmoothS;
+  o.smooth_s = smooth_s;
+  o.k_sigma = kStartSigma;
+  o.rel_peak = 0.0;
   o.guard_s = guard_s;
   return o;
 }
@@ -542,10 +665,19 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       if (st.check.consistent) continue;
       SpoofedSensor sp;
       sp.sensor = st.sensor;
-      std::vector<double> t, e;
-      sa.start_time_curve(st.sensor, d.validation.verified, &t, &e);
-      if (t.empty()) { t = st.check.t_s; e = st.check.error_curve; }
-      sp.analysis = detect_start_time(t, e, sa.t_cmp_end() + sa.guard_s(), start_options(sa.guard_s()));
+      // Each curve's onset at each smoothing; the one standing out most from its own noise
+      // (peak / threshold) wins.
+      double best = 0.0;
+      for (const auto& c : sa.start_time_curves(st.sensor, d.validation.verified, d.validation.spoofed)) {
+        for (double smooth_s : kStartSmoothS) {
+          StartTimeAnalysis a = detect_start_time(c.t, c.e, sa.t_cmp_end() + sa.guard_s(), start_options(sa.guard_s(), smooth_s));
+          const double score = a.start_s && a.threshold > 0.0 ? a.peak / a.threshold : 0.0;
+          if (sp.analysis.t_s.empty() || score > best) {
+            best = score;
+            sp.analysis = std::move(a);
+          }
+        }
+      }
       sp.start_s = sp.analysis.start_s;
       d.spoofed.push_back(std::move(sp));
     }

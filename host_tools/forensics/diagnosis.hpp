@@ -15,9 +15,11 @@
 //      GPS height: one height source vs the other; rangefinder: recorded height vs the
 //      reference's height. (A closed-loop replay fed a spoofed sensor reproduces the spoof's
 //      physical effect, so it cannot tell a genuine from a spoofed sensor.) A spoofed
-//      sensor's start time: second-derivative analysis (start_time.hpp) of the replay error
-//      between it alone and a verified sensor alone on a shared state (GPS vs IMU on pos_xy
-//      as in Eq. 7-15). No sensor spoofed -> "external disturbance, no spoofing".
+//      sensor's start time: second-derivative analysis (start_time.hpp, at three smoothings) of
+//      signed, per-axis replay errors between it and a sensor not shown spoofed on a shared
+//      state (GPS vs the IMU's own track on pos_xy as in Eq. 7-15; IMU vs GPS one order down, on
+//      acceleration; baro / rangefinder vs another height; compass vs gyro yaw); the most
+//      significant onset wins. No sensor spoofed -> "external disturbance, no spoofing".
 // Replays run through replay::replay_all (parallel, thread-count independent). Host only.
 #pragma once
 #include <cstdint>

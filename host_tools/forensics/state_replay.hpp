@@ -26,6 +26,13 @@ struct StateReplaySample {
   double t_s = 0.0;
   double pos_ned_m[3] = {0.0, 0.0, 0.0};
   double euler_rad[3] = {0.0, 0.0, 0.0};
+  double accel_ned_mps2[3] = {0.0, 0.0, 0.0};  // the filter's earth-frame acceleration (gravity removed)
+  // The calibrated accelerometer rotated by this filter's attitude, gravity removed, WITHOUT the
+  // filter's in-flight accelerometer bias estimate (which GPS aiding would bend towards a spoof).
+  double sf_ned_mps2[3] = {0.0, 0.0, 0.0};
+  // The recorded compass's heading through this filter's attitude (the estimator's own yaw
+  // reference, calibrated field, declination applied); NaN where the record has no fresh reading.
+  double mag_heading_rad = 0.0;
 };
 
 struct StateReplayOptions {
@@ -39,6 +46,17 @@ struct StateReplayOptions {
 };
 
 std::vector<StateReplaySample> replay_state(const replay::ReplayInput& in, const StateReplayOptions& o);
+
+// The IMU's own track (paper Eq. 7): from the arming on, the IMU alone. The attitude is the
+// gyro integrated from the filter's attitude at the arming (its start-up gyro bias removed); the
+// accelerometer, rotated by it, less the accelerometer bias the filter had learned by then, is
+// integrated twice from the filter's position and velocity at the arming. Nothing aids it after
+// the arming: an aided filter's tilt correction and bias estimate absorb a spoofed GPS drag
+// (the tilt correction matches the IMU's velocity change to the GPS's), and an unaided one pulls
+// the attitude level in every manoeuvre. The filter (sources `before_arming`) only provides the
+// state at the arming. pos_ned_m / euler_rad / accel_ned_mps2 are the track's; one sample a tick.
+std::vector<StateReplaySample> imu_track(const replay::ReplayInput& in,
+                                         const rvp::core::EstimatorSources& before_arming, double t_end_s);
 
 // Dead reckoning in windows: the filter runs with `anchor` sources; at every start T (every
 // step_s from the arming) a copy continues for window_s with `sources` only. Returns each

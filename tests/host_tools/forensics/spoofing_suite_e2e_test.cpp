@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ const rvp::core::LoggerModel& model_for(rvp::proto::VehicleType vehicle) {
 struct SpoofCase {
   const char* name;    // scenarios/attacks/<name>.txtpb
   double duration_s;   // flight length: a few seconds past the verified accident
+  // The start time of the first spoofed sensor is asserted (within 1 s of the attack) where the
+  // second-derivative analysis finds it today; elsewhere it is printed only (open, issue 7).
+  bool start_time = false;
 };
 
 std::string describe(const Diagnosis& d) {
@@ -57,8 +61,10 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
   std::vector<ScgSensor> truth;
+  double t_attack = -1.0;
   for (const auto& e : sc.event()) {
     if (!e.malicious() || e.t_s() > f.result.accident.t_s) continue;
+    if (t_attack < 0.0) t_attack = e.t_s();
     if (e.has_gradual_spoof()) truth.push_back(scg_sensor_of(e.gradual_spoof().sensor()));
     if (e.has_short_spoof()) truth.push_back(scg_sensor_of(e.short_spoof().sensor()));
   }
@@ -77,14 +83,21 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
     EXPECT_TRUE(spoofed || s.conservative) << "blames the genuine " << sensor_name(s.sensor) << ": " << describe(d);
   }
   std::printf("%s\n(%zu replays, %.2f s)\n", describe(d).c_str(), d.replays, d.wall_s);
+  if (!GetParam().start_time) return;
+  const auto first = std::find_if(d.spoofed.begin(), d.spoofed.end(), [&](const SpoofedSensor& s) {
+    return s.sensor == truth.front() && !s.conservative;
+  });
+  ASSERT_NE(first, d.spoofed.end());
+  ASSERT_TRUE(first->start_s.has_value()) << describe(d);
+  EXPECT_LE(std::fabs(*first->start_s - t_attack), 1.0) << "start " << *first->start_s << " s vs attack " << t_attack;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Attacks, SpoofingSuite,
-    ::testing::Values(SpoofCase{"s01_quad_gradual_gps", 35.0}, SpoofCase{"s04_quad_gradual_baro", 36.0},
-                      SpoofCase{"s06_quad_gradual_range", 31.0}, SpoofCase{"s08_quad_gradual_accel", 36.0},
+    ::testing::Values(SpoofCase{"s01_quad_gradual_gps", 35.0, true}, SpoofCase{"s04_quad_gradual_baro", 36.0, true},
+                      SpoofCase{"s06_quad_gradual_range", 31.0, true}, SpoofCase{"s08_quad_gradual_accel", 36.0},
                       SpoofCase{"s09_quad_gradual_compass", 42.0}, SpoofCase{"s10_rover_gradual_gps", 35.0},
-                      SpoofCase{"s11_rover_gradual_compass", 29.0}, SpoofCase{"s12_quad_gps_compass", 35.0}),
+                      SpoofCase{"s11_rover_gradual_compass", 29.0}, SpoofCase{"s12_quad_gps_compass", 35.0, true}),
     [](const ::testing::TestParamInfo<SpoofCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
