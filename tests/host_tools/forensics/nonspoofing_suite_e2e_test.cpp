@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "host_tools/forensics/diagnosis.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
@@ -17,15 +18,16 @@ namespace rvp::forensics {
 namespace {
 
 using test::attack_case;
+using test::expect_root_cause_among;
 using test::expect_root_cause_is;
 using test::fly_tampering_case;
 using test::identified_model;
+using test::malicious_params;
 
-size_t genuine_param_updates(const Diagnosis& d, const std::string& tampered) {
+// The recorded parameter updates among the what-if candidates.
+size_t param_updates(const Diagnosis& d) {
   size_t n = 0;
-  for (const EventCandidate& e : d.events) {
-    n += e.label.rfind("parameter update", 0) == 0 && (tampered.empty() || e.label.find(tampered) == std::string::npos);
-  }
+  for (const EventCandidate& e : d.events) n += e.label.rfind("parameter update", 0) == 0;
   return n;
 }
 
@@ -44,7 +46,7 @@ TEST(NonSpoofingSuite, StrongPushIntoAWallIsAnExternalDisturbance) {
   const Diagnosis d = diagnose(f.input);
   std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
   EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
-  EXPECT_GE(genuine_param_updates(d, ""), 9u) << "the legitimate updates must be in the log and candidates";
+  EXPECT_GE(param_updates(d), 9u) << "the legitimate updates must be in the log and candidates";
   EXPECT_EQ(d.kind, DiagnosisKind::kExternalDisturbance) << d.verdict;
   EXPECT_TRUE(d.search.minimal.empty()) << "blames something: " << d.verdict;
   EXPECT_TRUE(d.search.disturbance_off_avoids);
@@ -63,6 +65,25 @@ TEST(NonSpoofingSuite, CrashCheckThatDisarmsInFlightIsTheRootCause) {
   std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
   EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
   expect_root_cause_is(d, tampered);
+}
+
+// Two malicious updates among ten (paper Table IV, two root-cause parameters): the quad's
+// velocity and position P gains, each x4, harmless alone and oscillating together. Disabling
+// either avoids the accident, so each is a minimal root cause; the eight legitimate updates are
+// in the log and never blamed.
+TEST(NonSpoofingSuite, TwoTamperedGainsAreBothMinimalRootCauses) {
+  const rvp::proto::Scenario sc = attack_case("p03_quad_zigzag_two_gains", 27.0);
+  const std::vector<std::string> malicious = malicious_params(sc);
+  ASSERT_EQ(malicious.size(), 2u);
+  const rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const Diagnosis d = diagnose(f.input);
+  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  EXPECT_GE(param_updates(d), 10u) << "all ten updates must be candidates";
+  expect_root_cause_among(d, malicious);
+  for (const std::string& m : malicious) EXPECT_NE(d.verdict.find(m), std::string::npos) << m << ": " << d.verdict;
 }
 
 }  // namespace
