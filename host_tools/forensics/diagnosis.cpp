@@ -248,7 +248,7 @@ class SpoofingAnalysis {
     } else if (s == ScgSensor::kImu && has(ScgSensor::kGps)) {
       out = imu_vs_gps_accel(spoofed);
     } else if (s == ScgSensor::kCompass && clean(ScgSensor::kImu)) {
-      out.push_back(heading_curve(spoofed));
+      out = field_curves(spoofed);
     } else if (s == ScgSensor::kBaro || s == ScgSensor::kRangefinder) {
       for (ScgSensor v : {ScgSensor::kBaro, ScgSensor::kGps}) {
         if (v != s && has(v)) { out.push_back(height_curve(s, v)); break; }
@@ -303,9 +303,11 @@ class SpoofingAnalysis {
     return out;
   }
 
-  // The recorded compass's heading vs the yaw of the filter without the compass (gyro-propagated),
-  // at every fresh compass reading.
-  Curve heading_curve(const std::vector<ScgSensor>& spoofed) {
+  // The recorded compass through the attitude of the filter without the compass (gyro-propagated
+  // yaw), at every fresh reading: its heading minus that yaw, and the field in NED (north, east,
+  // down; the earth's field is constant there, so a spoofed offset shows even while it lies along
+  // the field and leaves the heading alone).
+  std::vector<Curve> field_curves(const std::vector<ScgSensor>& spoofed) {
     StateReplayOptions o;
     o.sources = sources_without(spoofed);
     o.sources.mag = false;
@@ -313,14 +315,19 @@ class SpoofingAnalysis {
     o.sample_every_s = 0.0;
     const std::vector<StateReplaySample> rp = replay_state(in_, o);
     ++replays;
-    Curve c;
+    std::vector<Curve> out(4);
     for (const StateReplaySample& x : rp) {
       if (!in_span(x.t_s) || std::isnan(x.mag_heading_rad)) continue;
       const double d = wrap_pi(x.mag_heading_rad - x.euler_rad[2]);
+      Curve& c = out[0];
       c.t.push_back(x.t_s);  // unwrapped: a jump of 2 pi is no onset
       c.e.push_back(c.e.empty() ? d : c.e.back() + wrap_pi(d - c.e.back()));
+      for (size_t i = 0; i < 3; ++i) {
+        out[i + 1].t.push_back(x.t_s);
+        out[i + 1].e.push_back(x.mag_ned_ga[i]);
+      }
     }
-    return c;
+    return out;
   }
 
   // Height of s (baro, or the rangefinder tilt-corrected by the filter's attitude) minus v's
@@ -665,17 +672,13 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       if (st.check.consistent) continue;
       SpoofedSensor sp;
       sp.sensor = st.sensor;
-      // Each curve's onset at each smoothing; the one standing out most from its own noise
-      // (peak / threshold) wins.
-      double best = 0.0;
+      // Each curve's onset at each smoothing (each significant against that curve's own noise);
+      // the spoofing began no later than the first of them.
       for (const auto& c : sa.start_time_curves(st.sensor, d.validation.verified, d.validation.spoofed)) {
         for (double smooth_s : kStartSmoothS) {
           StartTimeAnalysis a = detect_start_time(c.t, c.e, sa.t_cmp_end() + sa.guard_s(), start_options(sa.guard_s(), smooth_s));
-          const double score = a.start_s && a.threshold > 0.0 ? a.peak / a.threshold : 0.0;
-          if (sp.analysis.t_s.empty() || score > best) {
-            best = score;
-            sp.analysis = std::move(a);
-          }
+          const bool earlier = a.start_s && (!sp.analysis.start_s || *a.start_s < *sp.analysis.start_s);
+          if (sp.analysis.t_s.empty() || earlier) sp.analysis = std::move(a);
         }
       }
       sp.start_s = sp.analysis.start_s;

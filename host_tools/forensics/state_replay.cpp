@@ -79,13 +79,14 @@ StateReplaySample sample_of(const Estimator& est, const SensorFrame& f) {
   }
   s.sf_ned_mps2[2] += static_cast<double>(rvp::core::cm::kGravity_mps2);
   s.mag_heading_rad = std::nan("");
+  for (double& m : s.mag_ned_ga) m = std::nan("");
   if (f.mag.fresh) {
     // As the estimator's heading correction: the calibrated field rotated to the earth frame.
     const auto& c = est.dcm();
     double mb[3];
     for (int i = 0; i < 3; ++i) mb[i] = static_cast<double>(f.mag.field_body_ga[i] + est.config().mag_offset_ga[i]);
-    double m_ne[2];
-    for (int i = 0; i < 2; ++i) {
+    double* m_ne = s.mag_ned_ga;
+    for (int i = 0; i < 3; ++i) {
       m_ne[i] = static_cast<double>(c[i][0]) * mb[0] + static_cast<double>(c[i][1]) * mb[1] + static_cast<double>(c[i][2]) * mb[2];
     }
     if (m_ne[0] * m_ne[0] + m_ne[1] * m_ne[1] > 1e-6) {

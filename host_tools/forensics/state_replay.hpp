@@ -33,6 +33,10 @@ struct StateReplaySample {
   // The recorded compass's heading through this filter's attitude (the estimator's own yaw
   // reference, calibrated field, declination applied); NaN where the record has no fresh reading.
   double mag_heading_rad = 0.0;
+  // The same calibrated field rotated to NED by this filter's attitude, gauss (NaN: no reading).
+  // With the compass off it is the earth's field plus any spoofed offset, whatever the heading:
+  // a body-frame offset along the field does not turn the heading but does change this vector.
+  double mag_ned_ga[3] = {0.0, 0.0, 0.0};
 };
 
 struct StateReplayOptions {
