@@ -78,6 +78,25 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std:
 // postponed beyond the log (a slower cruise speed reaches the same wide turn seconds later).
 constexpr double kWhatIfHorizon_s = 10.0;
 
+// The what-ifs' input. Past the log's end a replay holds the last recorded disturbance. When the
+// recorded accident is a fall (an impact or a tip-over: the vehicle came down disarmed or idling),
+// that last d^ is the falling vehicle's model mismatch (measured: 2.5 m/s/s upward, +-1 rad/s/s),
+// not the environment; held for the horizon under a what-if vehicle still flying it lifted it
+// until its land detector saw "ground" and idled it into the same crash, so no mutation avoided
+// it (a crash check that disarmed the quad in flight: "unexplained"). Such what-ifs hold no
+// disturbance past the log's end: a zero sample just after it.
+replay::ReplayInput whatif_input(const replay::ReplayInput& in) {
+  replay::ReplayInput w = in;
+  const std::string& k = in.accident.recorded_kind;
+  const bool fall = k == "crash:impact" || k == "crash:tip_over";
+  if (fall && in.accident.recorded_happened.value_or(false)) {
+    replay::DisturbanceSample calm;
+    calm.t_us = in.t_end_us + 1;
+    w.disturbances.push_back(calm);
+  }
+  return w;
+}
+
 ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
                        const std::vector<size_t>& event_index) {
   ReplayPolicy p;
@@ -575,7 +594,7 @@ const char* kind_name(DiagnosisKind k) {
 
 std::vector<ThresholdCandidate> safety_thresholds(const replay::ReplayInput& input) {
   static const char* const kQuad[] = {"FS_CRASH_ANGLE", "FS_CRASH_ACCEL", "FS_CRASH_TIME",
-                                      "LAND_DET_VZ", "LAND_DET_ACC", "LAND_DET_TIME"};
+                                      "LAND_DET_VZ", "LAND_DET_THR", "LAND_DET_ACC", "LAND_DET_TIME"};
   static const char* const kRover[] = {"CRASH_ANGLE", "CRASH_BLK_SPD", "CRASH_BLK_THR", "CRASH_BLK_TIME"};
   ParamTable table(vehicle_of(input));
   std::vector<ThresholdCandidate> out;
@@ -618,6 +637,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
 
   if (d.vanilla_reproduced) {
     // Non-spoofing: the what-if search. Replay outcomes are reduced to verdicts (no traces kept).
+    const replay::ReplayInput whatif = whatif_input(input);
     BatchReplayFn batch = [&](const std::vector<WhatIfConfig>& cs) {
       std::vector<ReplayPolicy> ps;
       ps.reserve(cs.size());
@@ -626,7 +646,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       ro.trace_every = 1u << 30;  // verdicts only
       ro.corrections = &d.vanilla.corrections;
       ro.extra_s = std::max(ro.extra_s, kWhatIfHorizon_s);
-      const std::vector<ReplayOutcome> out = replay::replay_all(input, ps, ro, o.threads);
+      const std::vector<ReplayOutcome> out = replay::replay_all(whatif, ps, ro, o.threads);
       std::vector<ReplayVerdict> v(out.size());
       for (size_t i = 0; i < out.size(); ++i) {
         v[i].accident = out[i].accident.happened;

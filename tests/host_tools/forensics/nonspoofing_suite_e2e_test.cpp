@@ -31,6 +31,15 @@ size_t param_updates(const Diagnosis& d) {
   return n;
 }
 
+// A defective-check case flown and diagnosed; the vanilla replay must reproduce its accident.
+void diagnose_check_case(const std::string& name, double duration_s, Diagnosis* d, std::string* tampered) {
+  rvp::replay::RecordedFlight f;
+  ASSERT_NO_FATAL_FAILURE(fly_tampering_case(name, duration_s, rvp::proto::VEHICLE_QUAD, &f, tampered));
+  *d = diagnose(f.input);
+  std::printf("%s\n(%zu replays, %.2f s)\n", d->verdict.c_str(), d->replays, d->wall_s);
+  EXPECT_TRUE(d->vanilla_reproduced) << d->verdict;
+}
+
 // Strong disturbance (paper Table IV A9, "external dis."): a 70 N lateral push drives the rover
 // into a wall beside its square, with nine legitimate parameter updates in the log. The vanilla
 // replay reproduces the crash; no event or threshold change avoids it, replaying without the
@@ -56,14 +65,29 @@ TEST(NonSpoofingSuite, StrongPushIntoAWallIsAnExternalDisturbance) {
 // Defective crash check on the quad (paper Table VII, ArduCopter crash checker): a 0 deg angle
 // threshold trips on normal tracking error and disarms the cruising quad, which falls. One
 // minimal fix is the defective threshold (restored or its update disabled); the legitimate
-// updates are not blamed.
+// updates are not blamed; each minimal fix is one change. (When the what-ifs held the falling
+// vehicle's last disturbance past the log's end, the restored check's quad was lifted by it
+// until its land detector idled it: the minimal fix became the defective update plus two
+// land-detector thresholds.)
 TEST(NonSpoofingSuite, CrashCheckThatDisarmsInFlightIsTheRootCause) {
-  rvp::replay::RecordedFlight f;
+  Diagnosis d;
   std::string tampered;
-  ASSERT_NO_FATAL_FAILURE(fly_tampering_case("c02_quad_crash_check", 18.0, rvp::proto::VEHICLE_QUAD, &f, &tampered));
-  const Diagnosis d = diagnose(f.input);
-  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
-  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  ASSERT_NO_FATAL_FAILURE(diagnose_check_case("c02_quad_crash_check", 18.0, &d, &tampered));
+  expect_root_cause_is(d, tampered);
+  for (const RootCauseSolution& s : d.search.minimal) {
+    EXPECT_EQ(s.disabled_events.size() + s.changed_thresholds.size(), 1u) << d.verdict;
+  }
+}
+
+// Defective ground-contact check (paper Table VII, land detector): LAND_DET_THR 1.0 makes the
+// detector report ground contact at the top of the take-off climb and idle the quad, which
+// falls. The defective update is a minimal root cause. (With the benchmark's models, before the
+// what-ifs of a fall stopped holding the falling vehicle's last disturbance past the log's end,
+// the verdict was "unexplained"; with this test's model the search found the fix either way.)
+TEST(NonSpoofingSuite, LandDetectorReportingGroundInFlightIsTheRootCause) {
+  Diagnosis d;
+  std::string tampered;
+  ASSERT_NO_FATAL_FAILURE(diagnose_check_case("c03_quad_land_detector", 13.0, &d, &tampered));
   expect_root_cause_is(d, tampered);
 }
 
