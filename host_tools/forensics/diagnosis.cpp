@@ -155,7 +155,7 @@ constexpr double kGuardS = 1.0;            // an impact accident itself is not c
 // Second-derivative smoothing (start_time.hpp), several scales: a slow ramp (0.03 gauss/s of
 // compass offset) needs a long window to stand out of the noise, an onset 2 s before the accident
 // (short spoofing) a short one, since the analysis stops a smoothing edge before the accident.
-constexpr double kStartSmoothS[] = {1.0, 1.5, 2.0};
+constexpr double kStartSmoothS[] = {0.6, 1.0, 1.5, 2.0};
 // An onset is an excursion beyond median + kStartSigma robust sigmas of |surge|; no threshold
 // relative to the largest peak: what the spoof does to the vehicle later (a spin, a crash
 // manoeuvre) is far larger than its onset and would hide it.
@@ -290,11 +290,13 @@ class SpoofingAnalysis {
   }
 
   // GPS velocity differences vs the mean earth-frame IMU acceleration (the IMU track's: bias
-  // frozen at the arming) over the same (delayed) interval, north / east / down.
+  // frozen at the arming) over the same (delayed) interval, north / east / down; then the GPS
+  // velocity vs the track's. A ramp offset (gradual) kinks the first, a step (a short gyro spike
+  // leaves a tilt error, i.e. an acceleration step) the second.
   std::vector<Curve> imu_vs_gps_accel(const std::vector<ScgSensor>& spoofed) {
     const std::vector<StateReplaySample> rp = imu_track(in_, sources_without(spoofed), t_cmp_end_);
     ++replays;
-    std::vector<Curve> out(3);
+    std::vector<Curve> out(6);
     double t_prev = -1.0, v_prev[3] = {0.0, 0.0, 0.0};
     size_t j = 0;
     for (const replay::RawSensorSample& r : in_.raw_sensors) {
@@ -313,6 +315,13 @@ class SpoofingAnalysis {
           for (size_t i = 0; i < 3; ++i) {
             out[i].t.push_back(0.5 * (a0 + a1));
             out[i].e.push_back((static_cast<double>(v[i]) - v_prev[i]) / (t - t_prev) - sum[i] / static_cast<double>(n));
+          }
+        }
+        if (j < rp.size()) {
+          const StateReplaySample& x = rp[std::min(rp.size() - 1, j + n)];  // at the fix's own (delayed) time
+          for (size_t i = 0; i < 3; ++i) {
+            out[i + 3].t.push_back(a1);
+            out[i + 3].e.push_back(static_cast<double>(v[i]) - x.vel_ned_mps[i]);
           }
         }
       }

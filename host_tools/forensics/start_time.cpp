@@ -100,6 +100,10 @@ StartTimeAnalysis detect_start_time(const std::vector<double>& t_s, const std::v
     ++j;
     if (mag[j] > mag[best]) best = j;
   }
+  // Still above the threshold at the last usable sample: the excursion is cut by the smoothing
+  // edge before the accident, its peak (and a step's second lobe) unseen; this window cannot
+  // place the onset (a shorter one may).
+  if (j + 1 == idx.size()) return a;
   a.start_s = t_s[idx[best]];
   a.peak = mag[best];
   // A step (short spoofing) gives a doublet: an opposite lobe of similar size within about one

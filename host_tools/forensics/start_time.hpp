@@ -11,7 +11,8 @@
 // when that surge exceeds max(median + k·σ, rel·max|ë|) (σ from the median
 // absolute deviation); samples within guard_s of the accident and the first skip_s are ignored
 // (crash impact, replay start transient). The start time is the local maximum of the first
-// excursion above the threshold. For a ramp (gradual spoofing) that peak sits at t0. A step
+// excursion above the threshold; none when that excursion runs into the guard/edge (cut off, it
+// cannot be placed). For a ramp (gradual spoofing) that peak sits at t0. A step
 // (short spoofing) makes a doublet (+ then - lobe, ė being an impulse): when an opposite lobe of at
 // least half the size follows within two windows, the onset is the zero crossing between them.
 // The window trades resolution for noise: the peak of a kink is c / window high while smoothed

@@ -68,6 +68,7 @@ StateReplaySample sample_of(const Estimator& est, const SensorFrame& f) {
   s.t_s = static_cast<double>(f.t_us) * 1e-6;
   for (int i = 0; i < 3; ++i) {
     s.pos_ned_m[i] = est.state().pos_ned_m[i];
+    s.vel_ned_mps[i] = est.state().vel_ned_mps[i];
     s.euler_rad[i] = est.state().euler_rad[i];
     s.accel_ned_mps2[i] = est.accel_ned_mps2()[i];
   }
@@ -168,6 +169,7 @@ std::vector<StateReplaySample> imu_track(const replay::ReplayInput& in, const Es
       v[i] += s.accel_ned_mps2[i] * fr.dt_s;
       p[i] += v[i] * fr.dt_s;
       s.pos_ned_m[i] = p[i];
+      s.vel_ned_mps[i] = v[i];
     }
     s.euler_rad[0] = std::atan2(r[2][1], r[2][2]);
     s.euler_rad[1] = -std::asin(std::max(-1.0, std::min(1.0, r[2][0])));

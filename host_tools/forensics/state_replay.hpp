@@ -25,6 +25,7 @@ namespace rvp::forensics {
 struct StateReplaySample {
   double t_s = 0.0;
   double pos_ned_m[3] = {0.0, 0.0, 0.0};
+  double vel_ned_mps[3] = {0.0, 0.0, 0.0};
   double euler_rad[3] = {0.0, 0.0, 0.0};
   double accel_ned_mps2[3] = {0.0, 0.0, 0.0};  // the filter's earth-frame acceleration (gravity removed)
   // The calibrated accelerometer rotated by this filter's attitude, gravity removed, WITHOUT the
@@ -58,7 +59,7 @@ std::vector<StateReplaySample> replay_state(const replay::ReplayInput& in, const
 // the arming: an aided filter's tilt correction and bias estimate absorb a spoofed GPS drag
 // (the tilt correction matches the IMU's velocity change to the GPS's), and an unaided one pulls
 // the attitude level in every manoeuvre. The filter (sources `before_arming`) only provides the
-// state at the arming. pos_ned_m / euler_rad / accel_ned_mps2 are the track's; one sample a tick.
+// state at the arming. pos / vel / euler / accel_ned_mps2 are the track's; one sample a tick.
 std::vector<StateReplaySample> imu_track(const replay::ReplayInput& in,
                                          const rvp::core::EstimatorSources& before_arming, double t_end_s);
 

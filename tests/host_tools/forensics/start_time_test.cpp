@@ -74,6 +74,22 @@ TEST(StartTime, AccidentSpikeInsideGuardIsIgnored) {
   EXPECT_NEAR(*a.start_s, t0, 3.0 / kFs);
 }
 
+// A step whose second lobe falls beyond the analysed span (an onset just before the smoothing
+// edge at the accident) is cut off: no start from this window; the same step with room after it
+// is placed at its onset.
+TEST(StartTime, OnsetCutByTheEdgeIsNotPlaced) {
+  const double t0 = 20.0;
+  const Curve c = make_curve(30.0, 7, 0.05, [&](double t) { return t > t0 ? 3.0 : 0.0; });
+  StartTimeOptions o;
+  o.guard_s = 0.0;
+  const double edge_s = 2.5 * o.smooth_s;  // 2 w + h samples
+  const StartTimeAnalysis cut = detect_start_time(c.t, c.e, t0 + edge_s - 0.2, o);
+  EXPECT_FALSE(cut.start_s.has_value()) << *cut.start_s;
+  const StartTimeAnalysis room = detect_start_time(c.t, c.e, t0 + 3.0 * edge_s, o);
+  ASSERT_TRUE(room.start_s.has_value());
+  EXPECT_NEAR(*room.start_s, t0, 3.0 / kFs);
+}
+
 TEST(StartTime, CurvesHaveTheInputLength) {
   const Curve c = make_curve(10.0, 6, 0.05, [](double) { return 0.0; });
   const StartTimeAnalysis a = detect_start_time(c.t, c.e, -1.0);
