@@ -5,7 +5,8 @@
 //     FP = each sensor reported spoofed by a check that the scenario did not spoof;
 //     start-time error = |detected start - first malicious spoof t_s|.
 //   parameter tampering / defective check (p, c): TP = a minimal what-if fix names the malicious
-//     parameter; FP = a minimal fix that disables a genuine event; FN otherwise.
+//     parameter; FP = a minimal fix that disables a genuine event; FN otherwise; start-time
+//     error = |logged time of a named malicious update - its scenario time| (a threshold has none).
 //   strong disturbance (d, no malicious event): TP = "external disturbance"; FP = anything blamed.
 // Baseline SS (software-sensor comparison, forensics/software_sensor_baseline.hpp) on the same
 // log, model and vanilla replay: spoofing cases scored as above from its flagged sensors,
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +57,7 @@ struct Truth {
   std::vector<std::string> params;
   double first_spoof_t_s = -1.0;
   double first_param_t_s = -1.0;
+  std::vector<double> param_t_s;  // times of the malicious updates
 };
 
 // Malicious events before the accident (the flight ends there; later ones never happened).
@@ -65,6 +68,7 @@ Truth truth_of(const rvp::proto::Scenario& sc, double accident_t_s) {
     if (e.has_param_set()) {
       t.params.push_back(e.param_set().name());
       if (t.first_param_t_s < 0.0) t.first_param_t_s = e.t_s();
+      t.param_t_s.push_back(e.t_s());
     }
     rvp::proto::Sensor s = rvp::proto::SENSOR_UNKNOWN;
     if (e.has_short_spoof()) s = e.short_spoof().sensor();
@@ -105,8 +109,11 @@ void score_software_sensor(const rvp::forensics::SoftwareSensorResult& ss, const
   ++(hit ? r->tp : r->fn);
 }
 
-void score_params(const Diagnosis& d, const Truth& t, KindRow* r) {
+// Start-time error of a named malicious update: its recorded time vs the nearest malicious
+// update of the scenario (0 when the log timestamps the tampering exactly, as the paper reports).
+void score_params(const Diagnosis& d, const rvp::replay::ReplayInput& in, const Truth& t, KindRow* r) {
   bool hit = false;
+  std::optional<double> start_err_s;
   auto malicious = [&](const std::string& text) {
     for (const auto& p : t.params) {
       if (text == p || text.find(p + " ") != std::string::npos) return true;
@@ -116,11 +123,20 @@ void score_params(const Diagnosis& d, const Truth& t, KindRow* r) {
   for (const auto& s : d.search.minimal) {
     for (size_t i : s.changed_thresholds) hit = hit || malicious(d.thresholds[i].name);
     for (size_t i : s.disabled_events) {
-      if (malicious(d.events[i].label)) hit = true;
-      else ++r->fp;
+      if (!malicious(d.events[i].label)) {
+        ++r->fp;
+        continue;
+      }
+      hit = true;
+      const double t_s = static_cast<double>(in.events[d.event_index[i]].t_us) * 1e-6;
+      for (double tm : t.param_t_s) {
+        if (!start_err_s || std::fabs(t_s - tm) < *start_err_s) start_err_s = std::fabs(t_s - tm);
+      }
     }
   }
-  ++(d.kind == DiagnosisKind::kRootCause && hit ? r->tp : r->fn);
+  const bool tp = d.kind == DiagnosisKind::kRootCause && hit;
+  ++(tp ? r->tp : r->fn);
+  if (tp && start_err_s) r->start_err_s.push_back(*start_err_s);
 }
 
 void score_mayday(const rvp::forensics::MaydayResult& m, const Truth& t, KindRow* r) {
@@ -184,7 +200,7 @@ int attack_eval(const std::vector<std::string>& args) {
     if (!flight.result.accident.happened) ++r.fn;  // the suite's contract: every case has its accident
     else if (kind == "s") score_spoofing(d, t, &r);
     else if (kind == "d") ++(d.kind == DiagnosisKind::kExternalDisturbance ? r.tp : r.fp);
-    else score_params(d, t, &r);
+    else score_params(d, flight.input, t, &r);
     KindRow& ss = ss_rows[kind];
     ++ss.cases;
     if (kind == "s" || kind == "d") {
@@ -211,7 +227,8 @@ int attack_eval(const std::vector<std::string>& args) {
     const int floats = is_rover ? rvp::fieldsim::kMaydayFloatsPerTickRover : rvp::fieldsim::kMaydayFloatsPerTickCopter;
     mayday_bytes += 4.0 * floats * static_cast<double>(flight.result.ticks);
     log_bytes += 512.0 * flight.log.stats.sectors_read;  // the sectors the log used on the card
-    std::printf("%-28s %s%s  (fly+diagnose %.1f s)\n", name.c_str(), d.verdict.c_str(), mayday_note.c_str(), wall_s);
+    std::printf("%-28s %s%s  (%zu replays, diagnosis %.2f s; fly+diagnose %.1f s)\n", name.c_str(), d.verdict.c_str(),
+                mayday_note.c_str(), d.replays, d.wall_s, wall_s);
   }
 
   std::printf("\nTable VIII (suite %s, %zu cases; wall time = diagnosis only)\n", suite.c_str(), files.size());
