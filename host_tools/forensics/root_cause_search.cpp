@@ -186,6 +186,33 @@ void apply_threshold_normality(const std::vector<WhatIfConfig>& configs, const s
   }
 }
 
+// Recombining event flips also perturbs the real genes, so the first feasible event sets the
+// search meets usually carry incidental threshold changes (measured on the rover square with two
+// tampered updates: both disabled + four changed thresholds, never the pair alone). For every
+// feasible configuration that disables events and changes thresholds, the same events with
+// every threshold at θ are replayed (through the cache); the feasible ones join the archive,
+// where they dominate. Returns them.
+std::vector<WhatIfConfig> events_only_projections(const std::vector<WhatIfConfig>& configs,
+                                                  const std::vector<Evaluation>& eval,
+                                                  const std::vector<double>& theta, VerdictCache* cache) {
+  std::vector<WhatIfConfig> tries;
+  for (size_t i = 0; i < configs.size(); ++i) {
+    const WhatIfConfig& c = configs[i];
+    const bool any_disabled = std::find(c.disabled.begin(), c.disabled.end(), 1) != c.disabled.end();
+    if (!eval[i].feasible() || !any_disabled || c.thresholds == theta) continue;
+    WhatIfConfig p = c;
+    p.thresholds = theta;
+    tries.push_back(p);
+  }
+  std::vector<WhatIfConfig> out;
+  if (tries.empty()) return out;
+  const std::vector<ReplayVerdict> v = cache->get(tries);
+  for (size_t k = 0; k < tries.size(); ++k) {
+    if (!v[k].accident && v[k].normal_matched) out.push_back(tries[k]);
+  }
+  return out;
+}
+
 }  // namespace
 
 RootCauseResult search_root_cause(const std::vector<EventCandidate>& events,
@@ -219,6 +246,9 @@ RootCauseResult search_root_cause(const std::vector<EventCandidate>& events,
     apply_threshold_normality(configs, vanilla.thresholds, &cache, &out);
     for (size_t i = 0; i < genomes.size(); ++i) {
       if (out[i].feasible()) feasible.emplace(configs[i], obj.solution(configs[i]));
+    }
+    for (const WhatIfConfig& c : events_only_projections(configs, out, vanilla.thresholds, &cache)) {
+      feasible.emplace(c, obj.solution(c));
     }
     return out;
   };

@@ -160,6 +160,28 @@ TEST(RootCauseSearch, ThresholdThatStopsTheMissionIsNoFixBehindAnEarlyDisabledEv
   }
 }
 
+TEST(RootCauseSearch, TwoUpdatesToDisableWithIrrelevantThresholdsAround) {
+  // As TwoUpdatesThatMustBothBeDisabled, with the vehicle's safety-check thresholds in the
+  // search too (they never matter here). Recombining two single flips also perturbs the
+  // thresholds, so the first feasible pairs carry threshold changes; the minimal root cause is
+  // the pair alone.
+  std::vector<ThresholdCandidate> th = {{"CRASH_ANGLE", 0.0, 0.0, 180.0, 0.0},
+                                        {"CRASH_BLK_SPD", 0.08, 0.0, 10.0, 0.08},
+                                        {"CRASH_BLK_THR", 5.0, 0.0, 100.0, 5.0},
+                                        {"CRASH_BLK_TIME", 2.0, 0.1, 60.0, 2.0}};
+  SyntheticReplayer rep;
+  rep.fn = [](const WhatIfConfig& c) {
+    ReplayVerdict v;
+    v.accident = (on(c, 2) || on(c, 7)) && c.disturbances;
+    return v;
+  };
+  const RootCauseResult r = search_root_cause(ten_updates(), th, rep.batch());
+  ASSERT_EQ(r.verdict, RootCauseVerdict::kRootCause);
+  ASSERT_EQ(r.minimal.size(), 1u);
+  EXPECT_EQ(r.minimal[0].disabled_events, (std::vector<size_t>{2, 7}));
+  EXPECT_TRUE(r.minimal[0].changed_thresholds.empty());
+}
+
 TEST(RootCauseSearch, ReplayBudgetIsRespected) {
   SyntheticReplayer rep;
   rep.fn = [](const WhatIfConfig& c) {
