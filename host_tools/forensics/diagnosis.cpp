@@ -150,6 +150,7 @@ constexpr double kDeadReckonWindowS = 2.0; // IMU dead reckoning from a verified
 constexpr double kDeadReckonStepS = 0.25;  // a window starts every step
 constexpr double kDeadReckonXyTolM = 4.0;
 constexpr double kDeadReckonZTolM = 3.0;
+constexpr double kCourseMinSpeedMps = 1.5;  // a rover's GPS course is its heading above this
 constexpr double kYawTolRad = 20.0 * 3.14159265358979323846 / 180.0;  // compass offset ±6° + gyro yaw drift
 constexpr double kGuardS = 1.0;            // an impact accident itself is not compared
 // Second-derivative smoothing (start_time.hpp), several scales: a slow ramp (0.03 gauss/s of
@@ -266,8 +267,10 @@ class SpoofingAnalysis {
       }
     } else if (s == ScgSensor::kImu && has(ScgSensor::kGps)) {
       out = imu_vs_gps_accel(spoofed);
+      if (!in_.quad()) out.push_back(course_curve(s));
     } else if (s == ScgSensor::kCompass && clean(ScgSensor::kImu)) {
       out = field_curves(spoofed);
+      if (!in_.quad() && has(ScgSensor::kGps)) out.push_back(course_curve(s));
     } else if (s == ScgSensor::kBaro || s == ScgSensor::kRangefinder) {
       for (ScgSensor v : {ScgSensor::kBaro, ScgSensor::kGps}) {
         if (v != s && has(v)) { out.push_back(height_curve(s, v)); break; }
@@ -356,6 +359,42 @@ class SpoofingAnalysis {
       }
     }
     return out;
+  }
+
+  // A rover's yaw source vs its GPS course over ground, signed and unwrapped, at the fixes made
+  // faster than kCourseMinSpeedMps (slower, velocity noise turns the course): the IMU's own
+  // gyro-integrated yaw (imu_track), or the compass heading through the attitude of the filter
+  // without the compass. The course is that of the fix's time less GPS_DELAY.
+  Curve course_curve(ScgSensor s) {
+    std::vector<StateReplaySample> rp;
+    if (s == ScgSensor::kImu) {
+      rp = imu_track(in_, sources_without({ScgSensor::kCompass}), t_cmp_end_);
+    } else {
+      StateReplayOptions o;
+      o.sources = only({ScgSensor::kGps});
+      o.t_end_s = t_cmp_end_;
+      o.sample_every_s = 0.0;
+      rp = replay_state(in_, o);
+    }
+    ++replays;
+    Curve c;
+    size_t j = 0;
+    double heading = std::nan("");
+    for (const replay::RawSensorSample& r : in_.raw_sensors) {
+      if (!r.has_gps || !r.frame.gps.fresh || !r.frame.gps.has_fix) continue;
+      const double t = static_cast<double>(r.t_us) * 1e-6 - gps_delay_s_;
+      const double vn = r.frame.gps.vel_ned_mps[0], ve = r.frame.gps.vel_ned_mps[1];
+      if (!in_span(t) || std::hypot(vn, ve) < kCourseMinSpeedMps) continue;
+      for (; j < rp.size() && rp[j].t_s <= t; ++j) {
+        const double h = s == ScgSensor::kImu ? rp[j].euler_rad[2] : rp[j].mag_heading_rad;
+        if (!std::isnan(h)) heading = h;
+      }
+      if (std::isnan(heading)) continue;
+      const double d = wrap_pi(heading - std::atan2(ve, vn));
+      c.t.push_back(t);
+      c.e.push_back(c.e.empty() ? d : c.e.back() + wrap_pi(d - c.e.back()));
+    }
+    return c;
   }
 
   // Height of s (baro, or the rangefinder tilt-corrected by the filter's attitude) minus v's
@@ -527,6 +566,14 @@ class SpoofingAnalysis {
       c->tolerance = xy ? kDeadReckonXyTolM : kDeadReckonZTolM;
       what = "IMU-only dead reckoning (" + std::to_string(w.size()) + " windows of " + number(kDeadReckonWindowS) +
              " s from the " + sensor_name(v) + "-fused state) vs " + sensor_name(v) + " readings on " + r.state;
+    } else if (r.state == "yaw" && v == ScgSensor::kGps && (s == ScgSensor::kImu || s == ScgSensor::kCompass)) {
+      const Curve cc = course_curve(s);
+      c->t_s = cc.t;
+      for (double x : cc.e) c->error_curve.push_back(std::fabs(x));
+      c->replays = 1;
+      c->tolerance = kYawTolRad;
+      what = std::string(s == ScgSensor::kImu ? "gyro-integrated yaw" : "compass heading") +
+             " vs GPS course over ground (moving), rad";
     } else if (s == ScgSensor::kCompass && r.state == "yaw" && v == ScgSensor::kImu) {
       yaw_curve(&c->t_s, &c->error_curve);
       c->replays = 2;
@@ -644,7 +691,23 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
   d.vanilla_reproduced = d.vanilla.reproduced.value_or(false);
   report(d.replays, -1, "vanilla replay");
 
-  if (d.vanilla_reproduced) {
+  // Gradual validation along the SCG (state-computation replays over the recorded readings,
+  // state_replay.hpp; each check compares only the fusion state its references share) runs
+  // whatever the vanilla replay did: a spoofed sensor whose effect the log records consistently
+  // (a rover's compass or gyro: the recorded position stays genuine, so the vanilla replay
+  // reproduces the deviation) would otherwise be searched for as a tampered event or threshold.
+  // A reproduced accident with every sensor consistent is the non-spoofing case.
+  SpoofingAnalysis sa(input);
+  SensorCheckFn check = [&](ScgSensor s, const std::vector<ScgReference>& refs) {
+    SensorCheck c = sa.check(s, refs);
+    report(d.replays + sa.replays, -1, std::string("validating ") + sensor_name(s));
+    return c;
+  };
+  d.validation = validate_sensors(input.quad() ? quad_scg() : rover_scg(), check);
+  d.replays += sa.replays;
+  const size_t validation_replays = sa.replays;
+
+  if (d.vanilla_reproduced && d.validation.spoofed.empty()) {
     // Non-spoofing: the what-if search. Replay outcomes are reduced to verdicts (no traces kept).
     const replay::ReplayInput whatif = whatif_input(input);
     BatchReplayFn batch = [&](const std::vector<WhatIfConfig>& cs) {
@@ -688,15 +751,6 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       d.verdict = "unexplained: no mutation of events, thresholds or disturbances avoids the accident";
     }
   } else {
-    // Spoofing analysis along the SCG: state-computation replays over the recorded readings
-    // (state_replay.hpp), each check comparing only the fusion state its references share.
-    SpoofingAnalysis sa(input);
-    SensorCheckFn check = [&](ScgSensor s, const std::vector<ScgReference>& refs) {
-      SensorCheck c = sa.check(s, refs);
-      report(d.replays + sa.replays, -1, std::string("validating ") + sensor_name(s));
-      return c;
-    };
-    d.validation = validate_sensors(input.quad() ? quad_scg() : rover_scg(), check);
     for (const ValidationStep& st : d.validation.steps) {
       if (st.check.consistent) continue;
       SpoofedSensor sp;
@@ -713,7 +767,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       sp.start_s = sp.analysis.start_s;
       d.spoofed.push_back(std::move(sp));
     }
-    d.replays = 1 + sa.replays;
+    d.replays += sa.replays - validation_replays;  // the start-time curves'
     for (ScgSensor s : d.validation.unverifiable) d.spoofed.push_back({s, true, std::nullopt, {}});
     if (d.spoofed.empty()) {
       d.kind = DiagnosisKind::kExternalDisturbance;

@@ -1,5 +1,9 @@
 // Diagnosis: the paper's overall procedure (§IV "Diagnosis Procedure") over the real replayer.
-//   1. Vanilla replay. It reproduces the recorded (genuine) accident -> the log is clean: the
+//   0. Gradual validation of the sensors along the SCG (below), whatever step 1 finds: a spoof
+//      the log records consistently (a rover's compass: its recorded position stays genuine) lets
+//      the vanilla replay reproduce the accident, so reproduction alone does not make a log clean.
+//   1. Vanilla replay. It reproduces the recorded (genuine) accident and no sensor failed its
+//      check -> the log is clean: the
 //      non-spoofing what-if search (root_cause_search.hpp) over the recorded commanded events
 //      and the vehicle's safety-check thresholds, with disturbances as the last resort
 //      ("external disturbance").

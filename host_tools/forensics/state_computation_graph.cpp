@@ -21,7 +21,9 @@ StateComputationGraph rover_scg() {
   StateComputationGraph g;
   g.vehicle = "rover";
   g.sensors = {S::kGps, S::kImu, S::kCompass};
-  g.fusions = {{"pos_xy", {S::kGps, S::kImu}}, {"yaw", {S::kImu, S::kCompass}}};
+  // A rover moves along its heading: the GPS course over ground is a third yaw source (what
+  // separates a spoofed yaw gyro from a spoofed compass, which otherwise only meet each other).
+  g.fusions = {{"pos_xy", {S::kGps, S::kImu}}, {"yaw", {S::kImu, S::kCompass, S::kGps}}};
   g.accident_states = {"pos_xy"};
   return g;
 }

@@ -6,7 +6,7 @@
 //
 //   quadrotor: pos_xy = GPS ⊗ IMU;  pos_z = GPS ⊗ baro ⊗ rangefinder ⊗ IMU;  yaw = IMU ⊗ compass
 //              (IMU = gyro + accel: tilt is gyro ⊗ accel inside the IMU node)
-//   rover:     pos_xy = GPS ⊗ IMU;  yaw = IMU ⊗ compass
+//   rover:     pos_xy = GPS ⊗ IMU;  yaw = IMU ⊗ compass ⊗ GPS (course over ground)
 // The accident states (genuine, measured at the accident site) are pos_xy and, for the quad,
 // pos_z. Host only; value types; no allocation beyond the vectors.
 #pragma once

@@ -99,6 +99,19 @@ TEST(GradualValidation, RoverCompassSpoofedAfterImuVerified) {
   EXPECT_EQ(r.spoofed, (std::vector<S>{S::kCompass}));
 }
 
+// A rover's spoofed yaw gyro: the compass still has a clean reference at the yaw fusion, the
+// GPS course over ground, so it is verified rather than reported conservatively (and the spoofed
+// IMU is never offered to it as a reference).
+TEST(GradualValidation, RoverCompassVerifiedByGpsCourseWhenImuSpoofed) {
+  FakeChecks f;
+  f.spoofed = {S::kImu};
+  const ValidationResult r = validate_sensors(rover_scg(), f.fn());
+  EXPECT_EQ(r.path, "GIC");
+  EXPECT_EQ(r.spoofed, (std::vector<S>{S::kImu}));
+  EXPECT_EQ(r.verified, (std::vector<S>{S::kGps, S::kCompass}));
+  EXPECT_TRUE(r.unverifiable.empty());
+}
+
 TEST(GradualValidation, NoCleanPathMeansConservativelySpoofed) {
   // GPS and IMU spoofed: nothing clean meets the compass at the yaw fusion.
   FakeChecks f;

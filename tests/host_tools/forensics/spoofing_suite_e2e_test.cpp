@@ -98,7 +98,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SpoofCase{"s06_quad_gradual_range", 31.0, true}, SpoofCase{"s08_quad_gradual_accel", 36.0, true},
                       SpoofCase{"s09_quad_gradual_compass", 42.0, true}, SpoofCase{"s10_rover_gradual_gps", 35.0},
                       SpoofCase{"s11_rover_gradual_compass", 29.0, true}, SpoofCase{"s12_quad_gps_compass", 35.0, true},
-                      SpoofCase{"s14_quad_gradual_gyro", 30.0}),
+                      SpoofCase{"s14_quad_gradual_gyro", 30.0}, SpoofCase{"s15_quad_short_accel", 25.0},
+                      SpoofCase{"s16_rover_short_gyro", 20.0}),
     [](const ::testing::TestParamInfo<SpoofCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
