@@ -147,16 +147,25 @@ void score_mayday(const rvp::forensics::MaydayResult& m, const Truth& t, KindRow
   bool owns = false;
   for (const auto& p : t.params) owns = owns || rvp::forensics::mayday_region_owns(*m.root, p);
   ++(owns ? r->tp : r->fp);
-  r->start_err_s.push_back(std::fabs(m.onset_s - t.first_param_t_s));
+  if (owns) r->start_err_s.push_back(std::fabs(m.onset_s - t.first_param_t_s));
 }
 
+// Start-time error as "mean/median (timed of TP)": a true positive without a start time drops
+// out of the mean, so the count says how many were timed.
 void print_row(const std::string& kind, const char* method, const KindRow& r) {
-  double err = 0.0;
-  for (double e : r.start_err_s) err += e;
-  char err_s[32];
-  if (r.start_err_s.empty()) std::snprintf(err_s, sizeof err_s, "-");
-  else std::snprintf(err_s, sizeof err_s, "%.2f", err / static_cast<double>(r.start_err_s.size()));
-  std::printf("%-5s %-9s %5d %3d %3d %3d %16s %14.1f %14.3f\n", kind.c_str(), method, r.cases, r.tp, r.fp, r.fn, err_s,
+  char err_s[48];
+  if (r.start_err_s.empty()) {
+    std::snprintf(err_s, sizeof err_s, "- (0/%d)", r.tp);
+  } else {
+    std::vector<double> v = r.start_err_s;
+    double sum = 0.0;
+    for (double e : v) sum += e;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    std::snprintf(err_s, sizeof err_s, "%.2f/%.2f (%zu/%d)", sum / static_cast<double>(n), median, n, r.tp);
+  }
+  std::printf("%-5s %-9s %5d %3d %3d %3d %22s %14.1f %14.3f\n", kind.c_str(), method, r.cases, r.tp, r.fp, r.fn, err_s,
               static_cast<double>(r.replays) / r.cases, r.wall_s / r.cases);
 }
 
@@ -232,8 +241,8 @@ int attack_eval(const std::vector<std::string>& args) {
   }
 
   std::printf("\nTable VIII (suite %s, %zu cases; wall time = diagnosis only)\n", suite.c_str(), files.size());
-  std::printf("%-5s %-9s %5s %3s %3s %3s %16s %14s %14s\n", "kind", "method", "cases", "TP", "FP", "FN",
-              "mean start err s", "replays/case", "wall s/case");
+  std::printf("%-5s %-9s %5s %3s %3s %3s %22s %14s %14s\n", "kind", "method", "cases", "TP", "FP", "FN",
+              "start err s mean/med", "replays/case", "wall s/case");
   for (const auto& [kind, r] : rows) {
     print_row(kind, "RVPlayer", r);
     if (kind == "s" || kind == "d") print_row(kind, "SS", ss_rows[kind]);
