@@ -8,7 +8,9 @@
 # DEMO_CASES (default: the quad whose horizontal velocity gain is tampered among nine legitimate
 # updates, the rover whose L1 period is, the rover's defective blocked check - all three the
 # what-if search over events and thresholds - and the quad's split-second gyro spoof - the
-# spoofing analysis along the SCG).
+# spoofing analysis along the SCG). Last, the whole attack suite (scenarios/attacks/) runs
+# through `rvplayer eval attacks`, which prints the paper's Table VIII for RVPlayer and the SS and
+# MAYDAY baselines.
 #
 # usage: scripts/demo.sh            (DEMO_CASES=c01_rover_crash_check scripts/demo.sh for one)
 set -eu
@@ -42,3 +44,6 @@ for CASE in $CASES; do
     --out "$OUT/$CASE/diag"
   echo "open $OUT/$CASE/diag/report.html"
 done
+echo
+echo "== the attack suite, scenarios/attacks/ (Table VIII: RVPlayer vs the SS and MAYDAY baselines)"
+"$RVPLAYER" eval attacks --quad-model "$OUT/models/quad.model" --rover-model "$OUT/models/rover.model"
