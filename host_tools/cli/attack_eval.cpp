@@ -147,7 +147,10 @@ void score_mayday(const rvp::forensics::MaydayResult& m, const Truth& t, KindRow
   bool owns = false;
   for (const auto& p : t.params) owns = owns || rvp::forensics::mayday_region_owns(*m.root, p);
   ++(owns ? r->tp : r->fp);
-  if (owns) r->start_err_s.push_back(std::fabs(m.onset_s - t.first_param_t_s));
+  if (!owns) return;
+  double err = std::fabs(m.onset_s - t.first_param_t_s);
+  for (double tm : t.param_t_s) err = std::min(err, std::fabs(m.onset_s - tm));  // as RVPlayer's
+  r->start_err_s.push_back(err);
 }
 
 // Start-time error as "mean/median (timed of TP)": a true positive without a start time drops

@@ -16,11 +16,7 @@ double norm3(const float a[3], const float b[3]) {
   return std::sqrt(s);
 }
 
-double wrapped(double a) {
-  while (a > kPi) a -= 2.0 * kPi;
-  while (a < -kPi) a += 2.0 * kPi;
-  return a;
-}
+double wrapped(double a) { return std::remainder(a, 2.0 * kPi); }  // into [-pi, pi]
 
 // Horizontal distance of p from the line through the leg (origin == dest: from the point).
 double crosstrack_m(const rvp::core::NavTarget& t, const float p[3]) {

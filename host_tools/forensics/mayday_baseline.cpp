@@ -84,10 +84,14 @@ bool mayday_region_owns(Controller c, const std::string& name) {
   switch (c) {
     case Controller::kPosition: return starts("PSC_POS") || starts("WPNAV_") || starts("WP_YAW");
     case Controller::kVelocity: return starts("PSC_VEL") || starts("PSC_ACC");
-    case Controller::kAttitude: return starts("ATC_ANG_") || starts("ATC_ACCEL_") || starts("ATC_INPUT") || name == "ANGLE_MAX";
+    case Controller::kAttitude:
+      return starts("ATC_ANG_") || starts("ATC_ACCEL_R") || starts("ATC_ACCEL_P") || starts("ATC_ACCEL_Y") ||
+             starts("ATC_INPUT") || name == "ANGLE_MAX";
     case Controller::kRate: return starts("ATC_RAT_");
     case Controller::kNavigation: return starts("NAVL1_") || name == "WP_RADIUS" || name == "WP_OVERSHOOT";
-    case Controller::kSpeed: return starts("ATC_SPEED_") || starts("ATC_ACCEL") || name == "WP_SPEED" || starts("CRUISE_");
+    case Controller::kSpeed:
+      return starts("ATC_SPEED_") || name == "ATC_ACCEL_MAX" || name == "WP_SPEED" ||
+             starts("CRUISE_");
     case Controller::kSteering: return starts("ATC_STR_");
   }
   return false;

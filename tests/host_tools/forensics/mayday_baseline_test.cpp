@@ -107,6 +107,11 @@ TEST(MaydayBaseline, CodeRegionsHoldTheirArduPilotParameters) {
   EXPECT_FALSE(mayday_region_owns(Controller::kNavigation, "WP_SPEED"));
   EXPECT_TRUE(mayday_region_owns(Controller::kSteering, "ATC_STR_RAT_P"));
   EXPECT_FALSE(mayday_region_owns(Controller::kRate, "CRASH_ANGLE"));
+  // Copter's angular-acceleration limits vs the rover's speed-loop acceleration limit.
+  EXPECT_TRUE(mayday_region_owns(Controller::kAttitude, "ATC_ACCEL_R_MAX"));
+  EXPECT_FALSE(mayday_region_owns(Controller::kAttitude, "ATC_ACCEL_MAX"));
+  EXPECT_TRUE(mayday_region_owns(Controller::kSpeed, "ATC_ACCEL_MAX"));
+  EXPECT_FALSE(mayday_region_owns(Controller::kSpeed, "ATC_ACCEL_R_MAX"));
 }
 
 }  // namespace
