@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -188,10 +189,12 @@ int attack_eval(const std::vector<std::string>& args) {
   const rvp::core::LoggerModel quad = rvp::logfile::load_model_file(quad_model);
   const rvp::core::LoggerModel rover = rvp::logfile::load_model_file(rover_model);
 
+  if (!std::filesystem::is_directory(suite)) throw std::runtime_error("suite '" + suite + "' is not a directory");
   std::vector<std::filesystem::path> files;
   for (const auto& f : std::filesystem::directory_iterator(suite)) {
     if (f.path().extension() == ".txtpb") files.push_back(f.path());
   }
+  if (files.empty()) throw std::runtime_error("suite '" + suite + "' holds no scenario (*.txtpb)");
   std::sort(files.begin(), files.end());
   std::map<std::string, KindRow> rows, ss_rows, mayday_rows;
   double log_bytes = 0.0, mayday_bytes = 0.0;

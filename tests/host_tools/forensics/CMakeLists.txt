@@ -27,3 +27,7 @@ rvp_add_gtest(host_tools_spoofing_suite_e2e_test
   LIBS rvp_diagnosis rvp_replay_eval rvp_sysid HOST_ONLY)
 target_compile_definitions(host_tools_spoofing_suite_e2e_test PRIVATE RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_include_directories(host_tools_spoofing_suite_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid)
+# The CLI path of `rvplayer eval attacks` on a two-case rover suite (a few seconds).
+add_test(NAME host_tools_eval_attacks_cli
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_attacks_test.sh $<TARGET_FILE:rvplayer>
+          ${CMAKE_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/cli_eval_attacks_work)

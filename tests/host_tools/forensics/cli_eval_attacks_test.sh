@@ -1,0 +1,42 @@
+#!/bin/sh
+# The CLI path of `rvplayer eval attacks` (issue 7's Table VIII) on a two-case rover suite, which
+# stays a few seconds (rover flights are 50 Hz): a rover model identified from short profile
+# flights, the suite c01 + p02 copied from scenarios/attacks, and the table must score both
+# cases as true positives with no false positive or negative, for RVPlayer and with MAYDAY's
+# row present; a missing or empty suite directory must fail with exit status 1 and say why.
+# Registered in ctest as host_tools_eval_attacks_cli.
+# usage: cli_eval_attacks_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
+set -eu
+RVP=$1
+SC=$2
+WORK=$3
+rm -rf "$WORK"
+mkdir -p "$WORK/suite" "$WORK/empty"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$RVP" fly "$SC/profile/profile_rover_steps.txtpb" --seed 1 --profile-trace --quiet --out "$WORK/steps1" >/dev/null
+"$RVP" fly "$SC/profile/profile_rover_turns.txtpb" --seed 2 --profile-trace --quiet --out "$WORK/turns2" >/dev/null
+"$RVP" sysid --vehicle rover "$WORK/steps1" "$WORK/turns2" --out "$WORK/rover.model" --quiet >/dev/null \
+  || fail "sysid exited $?"
+cp "$SC/attacks/c01_rover_crash_check.txtpb" "$SC/attacks/p02_rover_zigzag_l1_period.txtpb" "$WORK/suite/"
+
+# The suite has no quad case, so the rover model stands in for the quad model (loaded, unused).
+"$RVP" eval attacks --suite "$WORK/suite" --quad-model "$WORK/rover.model" --rover-model "$WORK/rover.model" \
+  > "$WORK/table.txt" 2>&1 || { cat "$WORK/table.txt"; fail "eval attacks exited $?"; }
+row() { awk -v k="$1" -v m="$2" '$1 == k && $2 == m { print $3, $4, $5, $6; exit }' "$WORK/table.txt"; }
+[ "$(row p RVPlayer)" = "1 1 0 0" ] || { cat "$WORK/table.txt"; fail "tampering row is '$(row p RVPlayer)', want 1 case, TP 1"; }
+[ "$(row c RVPlayer)" = "1 1 0 0" ] || { cat "$WORK/table.txt"; fail "defective-check row is '$(row c RVPlayer)'"; }
+grep -q "^p02_rover_zigzag_l1_period .*NAVL1_PERIOD" "$WORK/table.txt" || fail "p02's verdict does not name NAVL1_PERIOD"
+grep -q "^p  *MAYDAY " "$WORK/table.txt" || fail "no MAYDAY row for tampering"
+grep -q "^c  *SS  *X" "$WORK/table.txt" || fail "SS must say it cannot analyse defective checks"
+
+for bad in "$WORK/nonexistent" "$WORK/empty"; do
+  set +e
+  "$RVP" eval attacks --suite "$bad" --quad-model "$WORK/rover.model" --rover-model "$WORK/rover.model" \
+    > "$WORK/err.txt" 2>&1
+  rc=$?
+  set -e
+  [ "$rc" -eq 1 ] || fail "suite $bad: exit $rc, want 1"
+  grep -q "suite '$bad'" "$WORK/err.txt" || fail "suite $bad: the message does not name the suite: $(cat "$WORK/err.txt")"
+done
+echo "eval attacks CLI: ok"
