@@ -342,6 +342,9 @@ class SpoofingAnalysis {
     StateReplayOptions o;
     o.sources = sources_without(spoofed);
     o.sources.mag = false;
+    o.anchor = o.sources;  // the compass at rest: the gyro's yaw starts at the arming heading
+    o.anchor.mag = true;
+    o.restrict_from_s = t_arm_;
     o.t_end_s = t_cmp_end_;
     o.sample_every_s = 0.0;
     const std::vector<StateReplaySample> rp = replay_state(in_, o);
@@ -364,11 +367,14 @@ class SpoofingAnalysis {
   // A rover's yaw source vs its GPS course over ground, signed and unwrapped, at the fixes made
   // faster than kCourseMinSpeedMps (slower, velocity noise turns the course): the IMU's own
   // gyro-integrated yaw (imu_track), or the compass heading through the attitude of the filter
-  // without the compass. The course is that of the fix's time less GPS_DELAY.
+  // without the compass. The course is that of the fix's time less GPS_DELAY. The gyro
+  // integrates from the heading at the arming, which only the compass at rest gives (without it
+  // the track starts north and carries the arming heading as an error); a compass spoofed after
+  // the arming does not reach the track.
   Curve course_curve(ScgSensor s) {
     std::vector<StateReplaySample> rp;
     if (s == ScgSensor::kImu) {
-      rp = imu_track(in_, sources_without({ScgSensor::kCompass}), t_cmp_end_);
+      rp = imu_track(in_, sources_without({}), t_cmp_end_);
     } else {
       StateReplayOptions o;
       o.sources = only({ScgSensor::kGps});
@@ -487,11 +493,15 @@ class SpoofingAnalysis {
     }
   }
 
-  // Compass-fused yaw vs gyro-only yaw (the filter with the compass vs without): two replays.
+  // Compass-fused yaw vs gyro-only yaw (the filter with the compass vs without it from the
+  // arming on: the gyro's yaw starts from the compass heading at rest, not from north): two
+  // replays.
   void yaw_curve(std::vector<double>* t, std::vector<double>* e) {
     StateReplayOptions oa, ob;
     oa.sources = only({ScgSensor::kCompass});
     ob.sources = only({});
+    ob.anchor = oa.sources;
+    ob.restrict_from_s = t_arm_;
     oa.t_end_s = ob.t_end_s = t_cmp_end_;
     const std::vector<StateReplaySample> ra = replay_state(in_, oa), rb = replay_state(in_, ob);
     for (size_t i = 0; i < ra.size() && i < rb.size(); ++i) {

@@ -189,8 +189,11 @@ std::vector<StateReplaySample> windowed_replay(const replay::ReplayInput& in, co
   const size_t st = std::max<size_t>(1, static_cast<size_t>(std::lround(step_s / fr.dt_s)));
   Estimator est;
   est.set_config(calibrated_config(in));
-  est.set_sources(anchor);
+  EstimatorSources at_rest = anchor;  // the compass gives the heading the windows start from
+  at_rest.mag = true;
+  est.set_sources(at_rest);
   for (size_t k = 0; k + w < fr.f.size(); ++k) {
+    if (k == fr.arm_tick) est.set_sources(anchor);
     step(est, fr, k);
     if (k < fr.arm_tick || (k - fr.arm_tick) % st != 0) continue;
     Estimator e = est;  // a copy continues with the restricted sources

@@ -59,13 +59,17 @@ std::vector<StateReplaySample> replay_state(const replay::ReplayInput& in, const
 // the arming: an aided filter's tilt correction and bias estimate absorb a spoofed GPS drag
 // (the tilt correction matches the IMU's velocity change to the GPS's), and an unaided one pulls
 // the attitude level in every manoeuvre. The filter (sources `before_arming`) only provides the
-// state at the arming. pos / vel / euler / accel_ned_mps2 are the track's; one sample a tick.
+// state at the arming (with the compass in `before_arming` its heading at rest, without it yaw 0,
+// north). pos / vel / euler / accel_ned_mps2 are the track's; one sample a tick.
 std::vector<StateReplaySample> imu_track(const replay::ReplayInput& in,
                                          const rvp::core::EstimatorSources& before_arming, double t_end_s);
 
 // Dead reckoning in windows: the filter runs with `anchor` sources; at every start T (every
 // step_s from the arming) a copy continues for window_s with `sources` only. Returns each
-// window's state at its end T + window_s (t_s = T + window_s).
+// window's state at its end T + window_s (t_s = T + window_s). Until the arming the filter also
+// fuses the compass: without it the yaw starts at 0 (north) whatever the vehicle's heading and
+// the windows would dead-reckon along a rotated track; a compass spoofed after the arming does
+// not reach the windows through it.
 std::vector<StateReplaySample> windowed_replay(const replay::ReplayInput& in, const rvp::core::EstimatorSources& anchor,
                                                const rvp::core::EstimatorSources& sources, double window_s,
                                                double step_s, double t_end_s);

@@ -42,7 +42,14 @@ struct SpoofCase {
   // The start time of the first spoofed sensor is asserted (within 1 s of the attack) where the
   // second-derivative analysis finds it today; elsewhere it is printed only (open, issue 7).
   bool start_time = false;
+  // The heading at the arming (scenario initial_yaw_deg), when the case is flown turned from
+  // the file's: a check must not carry the vehicle's arming heading as an error.
+  double initial_yaw_deg = 0.0;
 };
+
+std::string case_name(const SpoofCase& c) {
+  return std::string(c.name) + (c.initial_yaw_deg != 0.0 ? "_yaw" + std::to_string(static_cast<int>(c.initial_yaw_deg)) : "");
+}
 
 std::string describe(const Diagnosis& d) {
   std::string s = d.verdict;
@@ -58,6 +65,7 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
   rvp::proto::Scenario sc =
       rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/" + GetParam().name + ".txtpb");
   sc.set_duration_s(GetParam().duration_s);
+  if (GetParam().initial_yaw_deg != 0.0) sc.set_initial_yaw_deg(GetParam().initial_yaw_deg);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
   std::vector<ScgSensor> truth;
@@ -99,8 +107,23 @@ INSTANTIATE_TEST_SUITE_P(
                       SpoofCase{"s09_quad_gradual_compass", 42.0, true}, SpoofCase{"s10_rover_gradual_gps", 35.0},
                       SpoofCase{"s11_rover_gradual_compass", 29.0, true}, SpoofCase{"s12_quad_gps_compass", 35.0, true},
                       SpoofCase{"s14_quad_gradual_gyro", 30.0}, SpoofCase{"s15_quad_short_accel", 25.0},
-                      SpoofCase{"s16_rover_short_gyro", 20.0}),
-    [](const ::testing::TestParamInfo<SpoofCase>& i) { return std::string(i.param.name); });
+                      SpoofCase{"s16_rover_short_gyro", 20.0},
+                      SpoofCase{"s16_rover_short_gyro", 20.0, false, 90.0}),
+    [](const ::testing::TestParamInfo<SpoofCase>& i) { return case_name(i.param); });
+
+// A rover armed facing east whose accident is no spoofing (a tampered steering-rate limit, p04):
+// every sensor is genuine, so the validation must verify them all, the IMU included (its
+// gyro-integrated yaw against the GPS course starts from the heading at the arming, not north).
+TEST(SpoofingSuite, RoverArmedFacingEastWithTamperingIsNotSpoofing) {
+  rvp::proto::Scenario sc =
+      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/p04_rover_square_str_rat_max.txtpb");
+  sc.set_initial_yaw_deg(90.0);
+  const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_TRUE(d.validation.spoofed.empty()) << describe(d);
+  EXPECT_NE(d.kind, DiagnosisKind::kSpoofing) << describe(d);
+}
 
 }  // namespace
 }  // namespace rvp::forensics
