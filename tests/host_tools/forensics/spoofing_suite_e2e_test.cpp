@@ -45,10 +45,17 @@ struct SpoofCase {
   // The heading at the arming (scenario initial_yaw_deg), when the case is flown turned from
   // the file's: a check must not carry the vehicle's arming heading as an error.
   double initial_yaw_deg = 0.0;
+  uint32_t seed = 0;  // 0: the file's
+  // Whether the vanilla (closed-loop) replay reproduces the accident. Mostly not: the replayed
+  // vehicle follows the recorded, spoofed readings differently. A rover whose spoof the log
+  // records consistently (its compass: the recorded position stays genuine) can be reproduced,
+  // and the spoofing analysis must still run and name the sensor (s11 at seed 23).
+  bool reproduced = false;
 };
 
 std::string case_name(const SpoofCase& c) {
-  return std::string(c.name) + (c.initial_yaw_deg != 0.0 ? "_yaw" + std::to_string(static_cast<int>(c.initial_yaw_deg)) : "");
+  return std::string(c.name) + (c.initial_yaw_deg != 0.0 ? "_yaw" + std::to_string(static_cast<int>(c.initial_yaw_deg)) : "") +
+         (c.seed != 0 ? "_seed" + std::to_string(c.seed) : "");
 }
 
 std::string describe(const Diagnosis& d) {
@@ -66,6 +73,7 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
       rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/" + GetParam().name + ".txtpb");
   sc.set_duration_s(GetParam().duration_s);
   if (GetParam().initial_yaw_deg != 0.0) sc.set_initial_yaw_deg(GetParam().initial_yaw_deg);
+  if (GetParam().seed != 0) sc.set_seed(GetParam().seed);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
   std::vector<ScgSensor> truth;
@@ -79,7 +87,7 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
   ASSERT_FALSE(truth.empty()) << "a spoofing case spoofs a sensor before its accident";
 
   const Diagnosis d = diagnose(f.input);
-  EXPECT_FALSE(d.vanilla_reproduced) << "a spoofed log cannot be replayed faithfully: " << describe(d);
+  EXPECT_EQ(d.vanilla_reproduced, GetParam().reproduced) << describe(d);
   EXPECT_EQ(d.kind, DiagnosisKind::kSpoofing) << describe(d);
   for (ScgSensor want : truth) {
     const bool named = std::any_of(d.spoofed.begin(), d.spoofed.end(),
@@ -105,7 +113,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(SpoofCase{"s01_quad_gradual_gps", 35.0, true}, SpoofCase{"s04_quad_gradual_baro", 36.0, true},
                       SpoofCase{"s06_quad_gradual_range", 31.0, true}, SpoofCase{"s08_quad_gradual_accel", 36.0, true},
                       SpoofCase{"s09_quad_gradual_compass", 42.0, true}, SpoofCase{"s10_rover_gradual_gps", 35.0},
-                      SpoofCase{"s11_rover_gradual_compass", 29.0, true}, SpoofCase{"s12_quad_gps_compass", 35.0, true},
+                      SpoofCase{"s11_rover_gradual_compass", 29.0, true},
+                      SpoofCase{"s11_rover_gradual_compass", 29.0, true, 0.0, 23, true}, SpoofCase{"s12_quad_gps_compass", 35.0, true},
                       SpoofCase{"s14_quad_gradual_gyro", 30.0}, SpoofCase{"s15_quad_short_accel", 25.0},
                       SpoofCase{"s16_rover_short_gyro", 20.0},
                       SpoofCase{"s16_rover_short_gyro", 20.0, false, 90.0}),
