@@ -197,6 +197,7 @@ class SpoofingAnalysis {
     const bool impact = in.accident.recorded_kind.rfind("crash", 0) == 0 || in.accident.recorded_kind == "collision";
     guard_s_ = impact ? kGuardS : 0.0;
     t_cmp_end_ = t_acc_ > 0.0 ? t_acc_ - guard_s_ : static_cast<double>(in.t_end_us) * 1e-6;
+    gps_delay_s_ = static_cast<double>(calibrated_config(in).gps_delay_s);
     for (const replay::ReplayEvent& e : in.events) {
       if (e.kind == ReplayEventKind::kArm && e.value > 0.5f) { t_arm_ = static_cast<double>(e.t_us) * 1e-6; break; }
     }
@@ -633,7 +634,7 @@ class SpoofingAnalysis {
   double t_cmp_end_ = 0.0;
   double guard_s_ = 0.0;
   double t_arm_ = 0.0;
-  double gps_delay_s_ = rvp::core::EstimatorConfig{}.gps_delay_s;  // GPS_DELAY_MS, as the vehicle's filter
+  double gps_delay_s_ = 0.0;  // the logged GPS_DELAY_MS, as the vehicle's filter
 };
 
 // The start-time analysis of a replay error curve that ends at the compared span's end.

@@ -45,8 +45,8 @@ Frames frames_of(const replay::ReplayInput& in, double t_end_s) {
   return out;
 }
 
-// The vehicle's sensor calibration as its log's parameter sets before the arming left it (the
-// recorded readings are raw: the filter must correct them as the vehicle's did).
+}  // namespace
+
 rvp::core::EstimatorConfig calibrated_config(const replay::ReplayInput& in) {
   rvp::core::ParamTable table(in.quad() ? rvp::core::Vehicle::kCopter : rvp::core::Vehicle::kRover);
   for (const replay::ReplayEvent& e : in.events) {
@@ -55,8 +55,11 @@ rvp::core::EstimatorConfig calibrated_config(const replay::ReplayInput& in) {
   }
   rvp::core::EstimatorConfig c;
   rvp::core::load_sensor_calibration(table, &c);
+  c.gps_delay_s = table.get(rvp::core::ParamId::GPS_DELAY_MS) * 0.001f;  // as the autopilots load it
   return c;
 }
+
+namespace {
 
 void step(Estimator& est, const Frames& fr, size_t k) {
   if (k == fr.arm_tick) est.end_alignment();

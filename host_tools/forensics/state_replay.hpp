@@ -52,6 +52,12 @@ struct StateReplayOptions {
 
 std::vector<StateReplaySample> replay_state(const replay::ReplayInput& in, const StateReplayOptions& o);
 
+// The filter configuration of every replay here: the vehicle's sensor calibration and GPS
+// latency compensation (COMPASS_OFS_*, INS_ACCOFFS_*, GPS_DELAY_MS) as the log's parameter sets
+// before the arming left them (the recorded readings are raw and the fixes that old: the filter
+// must treat them as the vehicle's did).
+rvp::core::EstimatorConfig calibrated_config(const replay::ReplayInput& in);
+
 // The IMU's own track (paper Eq. 7): from the arming on, the IMU alone. The attitude is the
 // gyro integrated from the filter's attitude at the arming (its start-up gyro bias removed); the
 // accelerometer, rotated by it, less the accelerometer bias the filter had learned by then, is
