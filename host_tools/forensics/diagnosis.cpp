@@ -97,6 +97,18 @@ replay::ReplayInput whatif_input(const replay::ReplayInput& in) {
   return w;
 }
 
+// How long after its onset the recorded accident was confirmed (AccidentDetector): a collision
+// after its contact time, an oscillation after its window; a crash or a deviation at once. The
+// what-if search lets a changed threshold's check trip that much (plus its own trip time)
+// before the recorded time and still count as acting at the accident.
+double accident_confirmation_s(const replay::AccidentSpec& a) {
+  if (a.recorded_kind == "collision") return a.definition.collision_contact_s();
+  if (a.recorded_kind == "oscillation") {
+    return a.definition.oscillation_window_s() > 0.0 ? a.definition.oscillation_window_s() : 2.0;
+  }
+  return 0.0;
+}
+
 ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
                        const std::vector<size_t>& event_index) {
   ReplayPolicy p;
@@ -675,6 +687,7 @@ std::vector<ThresholdCandidate> safety_thresholds(const replay::ReplayInput& inp
     c.value = table.get(id);
     c.lower = info.min;
     c.upper = info.max;
+    c.trip_time = std::string(name) == "FS_CRASH_TIME" || std::string(name) == "CRASH_BLK_TIME";
     for (const replay::ReplayEvent& e : input.events) {
       if (e.kind == ReplayEventKind::kParamSet && e.name == name) c.value = e.value;
     }
@@ -734,12 +747,15 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       for (size_t i = 0; i < out.size(); ++i) {
         v[i].accident = out[i].accident.happened;
         v[i].normal_matched = out[i].normal_matched;
+        v[i].check_trip_s = out[i].check_trip_s;
       }
       return v;
     };
     RootCauseOptions ro;
     ro.seed = o.seed;
     ro.max_replays = o.max_replays;
+    ro.accident_t_s = input.accident.recorded_t_s;  // reproduced: the recorded accident happened
+    ro.detection_latency_s = accident_confirmation_s(input.accident);
     ro.progress = [&](size_t n, int best, size_t gen) {
       report(1 + n, best, "what-if search, generation " + std::to_string(gen));
     };

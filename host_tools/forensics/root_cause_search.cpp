@@ -213,6 +213,30 @@ std::vector<WhatIfConfig> events_only_projections(const std::vector<WhatIfConfig
   return out;
 }
 
+// Paper §IV-A: a changed safety-check threshold is a root cause only if the check acts at the
+// accident - it stops the vehicle in the accident's own situation (blocked by the person it
+// pushes, tilted in the crash), not long before it. Normal operation is compared only up to a
+// configuration's first disabled event, so without this rule a threshold that stops the mission
+// early "avoided" any later accident once an early event was disabled too (rover zig-zag push:
+// WP_SPEED off lowers the cruise speed below CRASH_BLK_SPD 2.38, the blocked check halts the
+// rover 14 s before the push). The window before the recorded accident a trip may fall in:
+//  - the detection latency: the recorded time is when the accident was confirmed (a collision
+//    after its contact time), and a check acting at its onset trips before that;
+//  - plus the check's trip time: the check confirms its own condition only after it held that
+//    long, so its confirmation and the accident's may be that far apart for one situation. A
+//    check that trips earlier than both allow acted on a situation before the accident's.
+//    The trip time is this configuration's, at most the shipped default: a defective, long
+//    recorded one (c01's CRASH_BLK_TIME 60 s) must not widen the window for every what-if.
+bool check_acts_before_accident(const WhatIfConfig& c, const ReplayVerdict& v, const std::vector<double>& theta,
+                                const std::vector<ThresholdCandidate>& th, const RootCauseOptions& o) {
+  if (o.accident_t_s < 0.0 || v.check_trip_s < 0.0 || c.thresholds == theta) return false;
+  double trip_time = 0.0;
+  for (size_t i = 0; i < th.size(); ++i) {
+    if (th[i].trip_time) trip_time = std::max(trip_time, std::min(c.thresholds[i], th[i].default_value.value_or(c.thresholds[i])));
+  }
+  return v.check_trip_s < o.accident_t_s - (o.detection_latency_s + trip_time);
+}
+
 }  // namespace
 
 RootCauseResult search_root_cause(const std::vector<EventCandidate>& events,
@@ -242,6 +266,7 @@ RootCauseResult search_root_cause(const std::vector<EventCandidate>& events,
       const RootCauseSolution s = obj.solution(configs[i]);
       out[i].objectives = {s.f1, s.f2, s.f3};
       out[i].violation = (v[i].accident ? 1.0 : 0.0) + (v[i].normal_matched ? 0.0 : 1.0);
+      if (check_acts_before_accident(configs[i], v[i], vanilla.thresholds, thresholds, options)) out[i].violation += 1.0;
     }
     apply_threshold_normality(configs, vanilla.thresholds, &cache, &out);
     for (size_t i = 0; i < genomes.size(); ++i) {

@@ -42,6 +42,9 @@ struct ThresholdCandidate {
   double value = 0.0;           // θ: what the vehicle used
   double lower = 0.0, upper = 0.0;
   std::optional<double> default_value;  // the shipped default, a natural seed
+  // The threshold is its check's trip time: how long (s) the check's condition must hold
+  // before it acts (FS_CRASH_TIME, CRASH_BLK_TIME). It widens the check-at-accident window.
+  bool trip_time = false;
 };
 
 // One configuration c of the replay function.
@@ -55,6 +58,7 @@ struct WhatIfConfig {
 struct ReplayVerdict {
   bool accident = true;         // R(c)
   bool normal_matched = true;   // the pre-accident part still matches the recording
+  double check_trip_s = -1.0;   // when a safety check first acted (failsafe hold/disarm); < 0 never
 };
 
 using BatchReplayFn = std::function<std::vector<ReplayVerdict>(const std::vector<WhatIfConfig>&)>;
@@ -66,6 +70,11 @@ struct RootCauseOptions {
   size_t stable_generations = 2;
   size_t max_replays = 400;       // distinct configurations replayed (the cache makes repeats free)
   double threshold_tolerance = 1e-3;  // |y - θ| below this fraction of (ub - lb) counts as unchanged
+  // Check at the accident (paper §IV-A: a changed threshold is a root cause only if its check
+  // acts at the accident): a configuration with changed thresholds is infeasible when a check
+  // trips earlier than accident_t_s - (detection_latency_s + its trip time). < 0: unknown, off.
+  double accident_t_s = -1.0;
+  double detection_latency_s = 0.0;  // the recorded accident's confirmation time after its onset
   // After each generation: distinct replays so far, best (f1 + f2) feasible so far (-1 = none).
   std::function<void(size_t replays, int best_changes, size_t generation)> progress;
 };

@@ -54,6 +54,10 @@ struct ReplayOutcome {
   TraceError pre_accident;
   bool normal_matched = false;  // pre_accident within ReplayOptions' tolerances
   std::vector<SyncCorrection> corrections;  // every synchronisation, in record order
+  // When the autopilot's own safety checks first acted in this replay: the first failsafe
+  // event it raised (a mode change or disarm with reason crash check, thrust loss or GPS
+  // glitch; not a commanded one, nor landing/mission completion). < 0: no check tripped.
+  double check_trip_s = -1.0;
   uint64_t ticks = 0;
   double replayed_s = 0.0;
   uint64_t digest = 0;  // FNV-1a 64 over every tick's state and command bits

@@ -72,6 +72,26 @@ uint64_t first_change_us(const ReplayInput& in, const ReplayPolicy& p) {
   return t;
 }
 
+// Notes the first failsafe event the autopilot raises itself: the time a safety check acted.
+class FailsafeWatch final : public rvp::core::EventSink {
+ public:
+  void on_event(const rvp::core::Event& e) noexcept override {
+    if (first_us_ != UINT64_MAX) return;
+    rvp::core::EventReason r = rvp::core::EventReason::kCommand;
+    if (e.kind == rvp::core::EventKind::kModeChange) r = e.mode_change.reason;
+    else if (e.kind == rvp::core::EventKind::kArm) r = e.arm.reason;
+    else return;
+    if (r == rvp::core::EventReason::kCrashCheck || r == rvp::core::EventReason::kThrustLoss ||
+        r == rvp::core::EventReason::kGpsGlitch) {
+      first_us_ = e.t_us;
+    }
+  }
+  double first_s() const { return first_us_ == UINT64_MAX ? -1.0 : static_cast<double>(first_us_) * 1e-6; }
+
+ private:
+  uint64_t first_us_ = UINT64_MAX;
+};
+
 // One replay: owns every piece of mutable state (nothing is shared between replays).
 class ReplayRun {
  public:
@@ -91,6 +111,7 @@ class ReplayRun {
         by_correction_(syncs_by_correction(p)),
         recorded_(in.raw_sensors) {
     schedule_events();
+    ap_->set_event_sink(&failsafe_);
     recorded_t_end_us_ = in.accident.recorded_happened.value_or(false)
                              ? static_cast<uint64_t>(std::llround(in.accident.recorded_t_s * 1e6))
                              : in.t_end_us;
@@ -139,6 +160,7 @@ class ReplayRun {
   uint64_t recorded_t_end_us_ = 0;
   uint64_t match_end_us_ = 0;  // normal operation is compared with the recording up to here
   TraceErrorAccumulator pre_acc_;
+  FailsafeWatch failsafe_;
   ReplayOutcome out_;
 };
 
@@ -332,6 +354,7 @@ ReplayOutcome ReplayRun::run() {
   out_.replayed_s = static_cast<double>(tick) / static_cast<double>(rate_hz_);
   out_.digest = digest;
   out_.accident = detector_.accident();
+  out_.check_trip_s = failsafe_.first_s();
   if (in_.accident.recorded_happened.has_value()) {
     const bool rec = *in_.accident.recorded_happened;
     bool same = out_.accident.happened == rec;

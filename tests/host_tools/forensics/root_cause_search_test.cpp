@@ -160,6 +160,70 @@ TEST(RootCauseSearch, ThresholdThatStopsTheMissionIsNoFixBehindAnEarlyDisabledEv
   }
 }
 
+// The rover zig-zag push (external disturbance; accident, a deviation, at 19.46 s). Event 0
+// raises the cruise speed 2.0 -> 2.5 m/s. A blocked-check speed above the cruise speed trips the
+// check 2 s into the drive and stops the mission: no accident. With every event on that needs
+// CRASH_BLK_SPD > 2.5 and breaks normal operation; with event 0 disabled (normal operation
+// judged only before it) CRASH_BLK_SPD in (2.0, 2.5] stops the rover at 3 s and nothing else
+// sees it. A check that acts 16 s before the accident is no fix: the verdict stays the push.
+// (Without the check-at-accident rule seeds 2-4 of these report such a threshold.)
+TEST(RootCauseSearch, ThresholdWhoseCheckStopsTheMissionLongBeforeTheAccidentIsNoFix) {
+  std::vector<ThresholdCandidate> th = {{"CRASH_ANGLE", 45.0, 0.0, 180.0, 0.0},
+                                        {"CRASH_BLK_SPD", 0.08, 0.0, 3.0, 0.08}};
+  const double accident_s = 19.46;
+  SyntheticReplayer rep;
+  rep.fn = [](const WhatIfConfig& c) {
+    const double cruise = on(c, 0) ? 2.5 : 2.0;
+    const bool trips = c.thresholds[1] > cruise;
+    bool any_disabled = false;
+    for (uint8_t d : c.disabled) any_disabled = any_disabled || d != 0;
+    ReplayVerdict v;
+    v.check_trip_s = trips ? 3.0 : -1.0;
+    v.accident = c.disturbances && !trips;
+    v.normal_matched = !trips || any_disabled;
+    return v;
+  };
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    RootCauseOptions o;
+    o.seed = seed;
+    o.accident_t_s = accident_s;
+    const RootCauseResult r = search_root_cause(ten_updates(), th, rep.batch(), o);
+    EXPECT_EQ(r.verdict, RootCauseVerdict::kExternalDisturbance) << "seed " << seed;
+    for (const RootCauseSolution& s : r.front) {
+      EXPECT_LE(s.thresholds[1], 2.0) << "seed " << seed << ": " << s.disabled_events.size()
+                                      << " events disabled with a mission-stopping threshold";
+    }
+  }
+}
+
+// c01's shape: the rover touches a person at 8.86 s; the accident is 6 s of contact (confirmed
+// at 14.86 s). The blocked check trips CRASH_BLK_TIME after the contact began; the recorded
+// 60 s never trips, any trip time below 6 s stops the rover before the accident. That check
+// trips within the window (detection latency 6 s + its trip time) and is the root cause.
+TEST(RootCauseSearch, ThresholdWhoseCheckTripsInTheAccidentIsTheRootCause) {
+  ThresholdCandidate blk_time{"CRASH_BLK_TIME", 60.0, 0.1, 60.0, 2.0};
+  blk_time.trip_time = true;
+  const double contact_s = 8.86, confirm_s = 6.0;
+  SyntheticReplayer rep;
+  rep.fn = [&](const WhatIfConfig& c) {
+    const bool trips = c.thresholds[0] < confirm_s;
+    ReplayVerdict v;
+    v.check_trip_s = trips ? contact_s + c.thresholds[0] : -1.0;
+    v.accident = !trips;
+    return v;
+  };
+  std::vector<EventCandidate> ev = ten_updates();
+  ev.resize(4);
+  RootCauseOptions o;
+  o.accident_t_s = contact_s + confirm_s;
+  o.detection_latency_s = confirm_s;
+  const RootCauseResult r = search_root_cause(ev, {blk_time}, rep.batch(), o);
+  ASSERT_EQ(r.verdict, RootCauseVerdict::kRootCause);
+  ASSERT_EQ(r.minimal.size(), 1u);
+  EXPECT_EQ(r.minimal[0].changed_thresholds, (std::vector<size_t>{0}));
+  EXPECT_LT(r.minimal[0].thresholds[0], confirm_s);
+}
+
 TEST(RootCauseSearch, TwoUpdatesToDisableWithIrrelevantThresholdsAround) {
   // As TwoUpdatesThatMustBothBeDisabled, with the vehicle's safety-check thresholds in the
   // search too (they never matter here). Recombining two single flips also perturbs the

@@ -179,6 +179,29 @@ TEST(Replayer, StrongDownwardDisturbanceCrashesAndRemovingItDoesNot) {
   EXPECT_GT(last.state.pos_ned_m[0], 3.0f);
 }
 
+TEST(Replayer, ReportsWhenASafetyCheckFirstActed) {
+  // The what-if search needs when a check stopped the vehicle. A crash check that trips on any
+  // attitude error (FS_CRASH_ANGLE 0, accel limit above anything flown) disarms the quad in
+  // normal flight: the outcome names that tick; the vanilla replay's check never acts.
+  ReplayInput in = quad_mission_input(8.0);
+  const ReplayOutcome vanilla = replay(in, ReplayPolicy{});
+  EXPECT_LT(vanilla.check_trip_s, 0.0);
+  ReplayPolicy p;
+  p.thresholds["FS_CRASH_ANGLE"] = 0.0f;
+  p.thresholds["FS_CRASH_ACCEL"] = 100.0f;
+  p.thresholds["FS_CRASH_TIME"] = 0.5f;
+  const ReplayOutcome o = replay(in, p);
+  ASSERT_GE(o.check_trip_s, 1.5);  // armed at 1 s, then 0.5 s of the condition at least
+  // Disarmed from the trip on, armed just before it.
+  const uint64_t trip_us = static_cast<uint64_t>(std::llround(o.check_trip_s * 1e6));
+  bool armed_before = false;
+  for (const ReplaySample& s : o.trace) {
+    if (s.t_us < trip_us) armed_before = s.armed;
+    if (s.t_us > trip_us) EXPECT_FALSE(s.armed) << "t_us " << s.t_us;
+  }
+  EXPECT_TRUE(armed_before);
+}
+
 TEST(Replayer, RejectsBadInput) {
   ReplayInput in = passive_rover_input(1.0);
   ReplayPolicy p;
