@@ -280,10 +280,10 @@ class SpoofingAnalysis {
       }
     } else if (s == ScgSensor::kImu && has(ScgSensor::kGps)) {
       out = imu_vs_gps_accel(spoofed);
-      if (!in_.quad()) out.push_back(course_curve(s));
+      if (!in_.quad()) { out.push_back(course_curve(s)); ++replays; }
     } else if (s == ScgSensor::kCompass && clean(ScgSensor::kImu)) {
       out = field_curves(spoofed);
-      if (!in_.quad() && has(ScgSensor::kGps)) out.push_back(course_curve(s));
+      if (!in_.quad() && has(ScgSensor::kGps)) { out.push_back(course_curve(s)); ++replays; }
     } else if (s == ScgSensor::kBaro || s == ScgSensor::kRangefinder) {
       for (ScgSensor v : {ScgSensor::kBaro, ScgSensor::kGps}) {
         if (v != s && has(v)) { out.push_back(height_curve(s, v)); break; }
@@ -383,7 +383,8 @@ class SpoofingAnalysis {
   // without the compass. The course is that of the fix's time less GPS_DELAY. The gyro
   // integrates from the heading at the arming, which only the compass at rest gives (without it
   // the track starts north and carries the arming heading as an error); a compass spoofed after
-  // the arming does not reach the track.
+  // the arming does not reach the track. One state replay, counted by the caller (a check's
+  // SensorCheck::replays or the start-time curves').
   Curve course_curve(ScgSensor s) {
     std::vector<StateReplaySample> rp;
     if (s == ScgSensor::kImu) {
@@ -395,7 +396,6 @@ class SpoofingAnalysis {
       o.sample_every_s = 0.0;
       rp = replay_state(in_, o);
     }
-    ++replays;
     Curve c;
     size_t j = 0;
     double heading = std::nan("");

@@ -132,6 +132,8 @@ TEST(SpoofingSuite, RoverArmedFacingEastWithTamperingIsNotSpoofing) {
   const Diagnosis d = diagnose(f.input);
   EXPECT_TRUE(d.validation.spoofed.empty()) << describe(d);
   EXPECT_NE(d.kind, DiagnosisKind::kSpoofing) << describe(d);
+  // Every replay counted once: the vanilla one, the checks', the search's, its best what-if.
+  EXPECT_EQ(d.replays, 1 + d.validation.replays + d.search.replays + (d.best_whatif ? 1 : 0));
 }
 
 }  // namespace
