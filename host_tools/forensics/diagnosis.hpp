@@ -1,29 +1,36 @@
 // Diagnosis: the paper's overall procedure (§IV "Diagnosis Procedure") over the real replayer.
-//   0. Gradual validation of the sensors along the SCG (below), whatever step 1 finds: a spoof
-//      the log records consistently (a rover's compass: its recorded position stays genuine) lets
-//      the vanilla replay reproduce the accident, so reproduction alone does not make a log clean.
-//   1. Vanilla replay. It reproduces the recorded (genuine) accident and no sensor failed its
-//      check -> the log is clean: the
-//      non-spoofing what-if search (root_cause_search.hpp) over the recorded commanded events
-//      and the vehicle's safety-check thresholds, with disturbances as the last resort
-//      ("external disturbance").
-//   2. Otherwise -> spoofing analysis: gradual validation along the SCG (gradual_validation.hpp)
-//      from the genuine accident state (AccidentSpec::genuine_pos_ned_m, measured on site).
-//      A check compares only the fusion state the sensor shares with each reference it is
-//      given: against the accident state, the sensor's recorded readings within 0.5 s of the
-//      accident (GPS position, baro altitude, rangefinder height); against a verified sensor,
-//      state-computation replays (state_replay.hpp: the vehicle's navigation filter over the
-//      recorded readings, open loop) with only the checked sensor vs only the reference on
-//      that state - IMU: 2 s dead-reckoning windows (every 0.25 s) from the reference-fused
-//      state vs the reference readings (pos_xy / pos_z); compass: compass-fused vs gyro-only yaw; baro /
-//      GPS height: one height source vs the other; rangefinder: recorded height vs the
-//      reference's height. (A closed-loop replay fed a spoofed sensor reproduces the spoof's
-//      physical effect, so it cannot tell a genuine from a spoofed sensor.) A spoofed
-//      sensor's start time: second-derivative analysis (start_time.hpp, at three smoothings) of
-//      signed, per-axis replay errors between it and a sensor not shown spoofed on a shared
-//      state (GPS vs the IMU's own track on pos_xy as in Eq. 7-15; IMU vs GPS one order down, on
-//      acceleration; baro / rangefinder vs another height; compass vs gyro yaw); the most
-//      significant onset wins. No sensor spoofed -> "external disturbance, no spoofing".
+//   1. Vanilla replay of the log (closed loop, the identified model).
+//   2. Gradual validation of the sensors along the SCG (gradual_validation.hpp), always, whatever
+//      the vanilla replay did: a spoof the log records consistently (a rover's compass or gyro:
+//      its recorded position stays genuine) lets the vanilla replay reproduce the accident, so
+//      reproduction alone does not make a log clean. Checks start from the genuine accident state
+//      (AccidentSpec::genuine_pos_ned_m, measured on site). A check compares only the fusion
+//      state the sensor shares with each reference it is given: against the accident state, the
+//      sensor's recorded readings within 0.5 s of the accident (GPS position, baro altitude,
+//      rangefinder height); against a verified sensor, state-computation replays
+//      (state_replay.hpp: the vehicle's navigation filter over the recorded readings, open loop)
+//      with only the checked sensor vs only the reference on that state - IMU: 2 s
+//      dead-reckoning windows (every 0.25 s) from the reference-fused state vs the reference
+//      readings (pos_xy / pos_z), and on a rover its gyro-integrated yaw vs the GPS course over
+//      ground; compass: compass-fused vs gyro-only yaw, and on a rover its heading vs the GPS
+//      course; baro / GPS height: one height source vs the other; rangefinder: recorded height
+//      vs the reference's height. The gyro's yaw starts from the compass heading at rest (the
+//      arming). (A closed-loop replay fed a spoofed sensor reproduces the spoof's physical
+//      effect, so it cannot tell a genuine from a spoofed sensor.)
+//   3. The vanilla replay reproduced the recorded accident and every sensor passed its check ->
+//      the log is clean: the non-spoofing what-if search (root_cause_search.hpp) over the
+//      recorded commanded events and the vehicle's safety-check thresholds, with disturbances
+//      as the last resort ("external disturbance").
+//   4. Otherwise (not reproduced, or a sensor failed) -> spoofing verdict: the sensors that
+//      failed their check, plus the unverifiable ones conservatively. A spoofed sensor's start
+//      time: second-derivative analysis (start_time.hpp, at four smoothings: 0.6, 1, 1.5, 2 s)
+//      of signed, per-axis replay errors between it and a sensor not shown spoofed on a shared
+//      state (GPS vs the IMU's own track on pos_xy as in Eq. 7-15; IMU vs GPS one order down,
+//      on acceleration, and on a rover gyro yaw vs GPS course; baro / rangefinder vs another
+//      height; compass vs gyro yaw and field, on a rover also vs GPS course); each curve at each
+//      smoothing is significant against its own noise, and the earliest onset wins (the spoofing
+//      began no later). Every sensor verified but the accident not reproduced -> "external
+//      disturbance, no spoofing".
 // Replays run through replay::replay_all (parallel, thread-count independent). Host only.
 #pragma once
 #include <cstdint>
