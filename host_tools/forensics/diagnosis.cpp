@@ -155,8 +155,8 @@ std::string root_cause_line(const Diagnosis& d) {
 constexpr double kAccidentXyTolM = 3.0;    // GPS horizontal noise + motion between readings
 constexpr double kAccidentZTolM = 3.0;     // baro / GPS vertical noise near the ground
 constexpr double kAccidentWindowS = 0.5;   // readings this close to the accident time
-constexpr double kGpsLagMaxS = 0.3;        // receiver latency allowed for (gps_vs_accident)
-constexpr int kGpsLagSteps = 6;
+constexpr double kGpsLagMarginS = 0.05;    // receiver latency vs the logged GPS_DELAY_MS, either way
+constexpr int kGpsLagSteps = 4;
 constexpr double kHeightTolM = 3.0;        // two height sources over the flight
 constexpr double kDeadReckonWindowS = 2.0; // IMU dead reckoning from a verified fix
 constexpr double kDeadReckonStepS = 0.25;  // a window starts every step
@@ -556,15 +556,16 @@ class SpoofingAnalysis {
   }
 
   // A GPS fix dt before the accident vs the genuine accident position: the fix moved on by its
-  // own velocity to the accident time. A receiver reports a position some latency old (unknown
-  // to the investigator, ~0.1-0.2 s for common receivers): a fast vehicle is metres further on, so
-  // the fix is compared at the best lag in [0, kGpsLagMaxS] rather than raising the tolerance for
-  // every case. The velocity is the receiver's own; a consistent spoofer shifts it too, so this
-  // does not move a spoofed fix back onto the genuine track.
-  static double gps_vs_accident(const rvp::core::GpsSample& gps, double dt, const std::array<double, 3>& g, bool xy) {
+  // own velocity to the accident time. A receiver reports a position some latency old: the
+  // vehicle's GPS_DELAY_MS (gps_delay_s_, logged), which a fast vehicle covers in metres. The
+  // fix is compared at the best lag within kGpsLagMarginS of it (the receiver's latency is known
+  // only to that), so the search widens the accident tolerance by at most kGpsLagMarginS x the
+  // speed. The velocity is the receiver's own; a consistent spoofer shifts it too, so this does
+  // not move a spoofed fix back onto the genuine track.
+  double gps_vs_accident(const rvp::core::GpsSample& gps, double dt, const std::array<double, 3>& g, bool xy) const {
     double best = -1.0;
     for (int k = 0; k <= kGpsLagSteps; ++k) {
-      const double lead = dt + kGpsLagMaxS * k / kGpsLagSteps;
+      const double lead = dt + gps_delay_s_ + kGpsLagMarginS * (2.0 * k / kGpsLagSteps - 1.0);
       double p[3];
       for (int i = 0; i < 3; ++i) p[i] = static_cast<double>(gps.pos_ned_m[i]) + static_cast<double>(gps.vel_ned_mps[i]) * lead;
       const double e = xy ? std::hypot(p[0] - g[0], p[1] - g[1]) : std::fabs(p[2] - g[2]);
