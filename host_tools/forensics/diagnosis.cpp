@@ -758,7 +758,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
     ro.accident_t_s = input.accident.recorded_t_s;  // reproduced: the recorded accident happened
     ro.detection_latency_s = accident_confirmation_s(input.accident);
     ro.progress = [&](size_t n, int best, size_t gen) {
-      report(1 + n, best, "what-if search, generation " + std::to_string(gen));
+      report(d.replays + n, best, "what-if search, generation " + std::to_string(gen));  // after the validation's
     };
     d.search = search_root_cause(d.events, d.thresholds, batch, ro);
     d.replays += d.search.replays;

@@ -129,8 +129,14 @@ TEST(SpoofingSuite, RoverArmedFacingEastWithTamperingIsNotSpoofing) {
   sc.set_initial_yaw_deg(90.0);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const Diagnosis d = diagnose(f.input);
+  DiagnosisOptions o;
+  std::vector<size_t> progress;  // replays done, as reported
+  o.progress = [&](size_t n, int, const std::string&) { progress.push_back(n); };
+  const Diagnosis d = diagnose(f.input, o);
   EXPECT_TRUE(d.validation.spoofed.empty()) << describe(d);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end())) << "the progress counter went backward";
+  ASSERT_FALSE(progress.empty());
+  EXPECT_LE(progress.back(), d.replays);
   EXPECT_NE(d.kind, DiagnosisKind::kSpoofing) << describe(d);
   // Every replay counted once: the vanilla one, the checks', the search's, its best what-if.
   EXPECT_EQ(d.replays, 1 + d.validation.replays + d.search.replays + (d.best_whatif ? 1 : 0));
