@@ -28,26 +28,25 @@ AdaptiveLogger::AdaptiveLogger(LoggerRing& ring, const LoggerModel& model, const
   RVP_ASSERT(cfg.loop_rate_hz > 0u);
 }
 
-void AdaptiveLogger::push(Lane lane, pb::RecordKind kind, uint64_t t_us, const uint8_t* bytes, uint32_t size) noexcept {
+bool AdaptiveLogger::push(Lane lane, pb::RecordKind kind, uint64_t t_us, const uint8_t* bytes, uint32_t size) noexcept {
   const auto k = static_cast<uint8_t>(kind);
   if (ring_.try_push(lane, k, t_us, bytes, static_cast<uint16_t>(size))) {
     bump(pushed_[k]);
-  } else {
-    bump(refused_[k]);
+    return true;
   }
+  bump(refused_[k]);
+  return false;
 }
 
 template <class Record>
-void AdaptiveLogger::encode_and_push(Lane lane, pb::RecordKind kind, uint64_t t_us, const Record& r) noexcept {
+bool AdaptiveLogger::encode_and_push(Lane lane, pb::RecordKind kind, uint64_t t_us, const Record& r) noexcept {
   uint8_t buf[kSlotBytes];
   pb::Writer w(buf, kSlotBytes);
   // Every record the logger builds fits a slot (sizes checked where they can vary: Boot strings,
   // RawSensors split); a failure here is a programming error, not a runtime condition.
   const Status st = pb::encode(r, w, pb::Form::kLogRecord);
   RVP_ASSERT(st == Status::kOk);
-  if (st == Status::kOk) {
-    push(lane, kind, t_us, buf, static_cast<uint32_t>(w.size()));
-  }
+  return st == Status::kOk && push(lane, kind, t_us, buf, static_cast<uint32_t>(w.size()));
 }
 
 void AdaptiveLogger::begin(uint64_t t_us) noexcept {
@@ -114,10 +113,15 @@ void AdaptiveLogger::log_disturbance(uint64_t t_us, const DisturbanceEstimate& d
 }
 
 void AdaptiveLogger::log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noexcept {
-  const pb::RawSensorsRecord full = make_raw_sensors_record(t_us, raw, fresh_since_raw_);
+  pb::RawSensorsRecord full = make_raw_sensors_record(t_us, raw, fresh_since_raw_);
+  // The IMU as its mean since the last logged record (imu_interval_mean.hpp): the integral the
+  // estimator saw, not one reading of the interval.
+  imu_mean_.write_mean(full.gyro_body_radps, full.accel_body_mps2);
   fresh_since_raw_ = RawSensorsParts{};
   if (pb::encoded_size(full, pb::Form::kLogRecord) <= kSlotBytes) {
-    encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, full);
+    if (encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, full)) {
+      imu_mean_.restart();
+    }
     return;
   }
   bump(raw_splits_);
@@ -127,8 +131,11 @@ void AdaptiveLogger::log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noex
   pb::RawSensorsRecord b = full;
   b.has_gps = false;
   b.has_baro = false;
-  encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, a);
-  encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, b);
+  const bool pushed_a = encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, a);
+  const bool pushed_b = encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, b);
+  if (pushed_a || pushed_b) {  // both halves carry the same IMU mean
+    imu_mean_.restart();
+  }
 }
 
 void AdaptiveLogger::tick(uint64_t t_us, const SensorFrame& raw, const VehicleState& s,
@@ -138,6 +145,7 @@ void AdaptiveLogger::tick(uint64_t t_us, const SensorFrame& raw, const VehicleSt
   const bool raw_ok = all_finite(raw);
   if (raw_ok) {
     note_fresh(raw);
+    imu_mean_.add(raw.imu);
   } else {
     bump(nonfinite_raw_);
   }
@@ -208,7 +216,8 @@ AdaptiveLoggerDiagnostics AdaptiveLogger::diagnostics() const noexcept {
 }
 
 // 640: the ShadowPrediction (a VehicleState) and the running mean of d^ added ~84 B to the 504 B
-// (M4) of before; the M4 logger total stays < 16 KiB (platform/stm32/firmware/README.md).
+// (M4) of before, the IMU interval mean (imu_interval_mean.hpp) 28 B more; the M4 logger total
+// stays < 16 KiB (platform/stm32/firmware/README.md).
 static_assert(sizeof(AdaptiveLogger) <= 640, "AdaptiveLogger RAM budget (excluding the ring)");
 static_assert(pb::kMaxFramedStateBytes <= RingRecord::kMaxPayloadBytes, "State fits a ring slot");
 static_assert(pb::kMaxFramedDisturbanceBytes <= RingRecord::kMaxPayloadBytes, "Disturbance fits a slot");

@@ -13,8 +13,9 @@
 //   4. when due: a Disturbance record into the bulk lane; the observer then holds that d^;
 //   5. a State record at the base rate (default 2 Hz, exact integer schedule, first tick
 //      included) into the state lane;
-//   4/5. a RawSensors record (the IMU and each slow sensor that has a new reading since the last
-//      RawSensors record) into the bulk lane with every Disturbance record, or with every State
+//   4/5. a RawSensors record (the IMU as its mean over the ticks since the last logged RawSensors
+//      record — core/logger/imu_interval_mean.hpp — and each slow sensor that has a new reading
+//      since then) into the bulk lane with every Disturbance record, or with every State
 //      record when cfg.raw_sensors_with_state (paper §III-B: sensor measurements at the low
 //      regular rate);
 //   6. ring.flush_gap(), so a congestion episode's gap record is published once lanes drain.
@@ -62,6 +63,7 @@
 #include "core/control/sensor_frame.hpp"
 #include "core/control/vehicle_state.hpp"
 #include "core/logger/disturbance_observer.hpp"
+#include "core/logger/imu_interval_mean.hpp"
 #include "core/logger/logger_model.hpp"
 #include "core/logger/priority_ring.hpp"
 #include "core/logger/rate_policy.hpp"
@@ -125,9 +127,10 @@ class AdaptiveLogger final : public EventSink {
   const AdaptiveLoggerConfig& config() const noexcept { return cfg_; }
 
  private:
-  void push(Lane lane, pb::RecordKind kind, uint64_t t_us, const uint8_t* bytes, uint32_t size) noexcept;
+  // True when the ring accepted the record.
+  bool push(Lane lane, pb::RecordKind kind, uint64_t t_us, const uint8_t* bytes, uint32_t size) noexcept;
   template <class Record>
-  void encode_and_push(Lane lane, pb::RecordKind kind, uint64_t t_us, const Record& r) noexcept;
+  bool encode_and_push(Lane lane, pb::RecordKind kind, uint64_t t_us, const Record& r) noexcept;
   void log_disturbance(uint64_t t_us, const DisturbanceEstimate& d, float alpha) noexcept;
   void log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noexcept;
   void note_fresh(const SensorFrame& raw) noexcept;
@@ -142,6 +145,7 @@ class AdaptiveLogger final : public EventSink {
   PhaseAccumulator phase_;
   FixedRateSchedule state_schedule_;
   RawSensorsParts fresh_since_raw_{};
+  ImuIntervalMean imu_mean_;  // IMU readings since the last logged RawSensors record
   bool begun_ = false;
   float alpha_last_ = 0.0f;
   float alpha_max_ = 0.0f;

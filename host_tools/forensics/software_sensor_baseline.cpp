@@ -61,8 +61,22 @@ SoftwareSensorResult software_sensor_baseline(const replay::ReplayInput& in, con
                                                                              : static_cast<double>(in.t_end_us) * 1e-6;
   std::vector<Residual> gps, baro, gyro;
   size_t k = 0;
+  uint64_t prev_t_us = 0;
+  bool have_prev = false;
   for (const replay::RawSensorSample& raw : in.raw_sensors) {
-    while (k + 1 < vanilla.trace.size() && vanilla.trace[k + 1].t_us <= raw.t_us) ++k;
+    // The recorded IMU is the mean since the previous record (proto/SPEC.md): compare it with the
+    // virtual vehicle's mean body rates over the same ticks.
+    double rate_sum[3] = {0.0, 0.0, 0.0};
+    int rate_n = 0;
+    while (k + 1 < vanilla.trace.size() && vanilla.trace[k + 1].t_us <= raw.t_us) {
+      ++k;
+      if (have_prev && vanilla.trace[k].t_us > prev_t_us) {
+        for (int i = 0; i < 3; ++i) rate_sum[i] += static_cast<double>(vanilla.trace[k].state.rates_body_radps[i]);
+        ++rate_n;
+      }
+    }
+    prev_t_us = raw.t_us;
+    have_prev = true;
     const rvp::core::VehicleState& s = vanilla.trace[k].state;
     const double t = static_cast<double>(raw.t_us) * 1e-6;
     const rvp::core::SensorFrame& f = raw.frame;
@@ -71,7 +85,10 @@ SoftwareSensorResult software_sensor_baseline(const replay::ReplayInput& in, con
     }
     if (raw.has_baro) baro.push_back({t, std::fabs(f.baro.alt_m + s.pos_ned_m[2])});
     double g2 = 0.0;
-    for (int i = 0; i < 3; ++i) g2 += std::pow(f.imu.gyro_body_radps[i] - s.rates_body_radps[i], 2);
+    for (int i = 0; i < 3; ++i) {
+      const double rate = rate_n > 0 ? rate_sum[i] / rate_n : static_cast<double>(s.rates_body_radps[i]);
+      g2 += std::pow(f.imu.gyro_body_radps[i] - rate, 2);
+    }
     gyro.push_back({t, std::sqrt(g2)});
   }
   const std::pair<ScgSensor, const std::vector<Residual>*> sensors[] = {

@@ -5,9 +5,11 @@
 // the reference autopilot, synchronised to the log's state records): the baseline gets the same
 // model and log RVPlayer gets, but no what-if reasoning and no state computation graph.
 //
-// Software sensors: GPS horizontal position, barometer altitude and gyro rates. The compass,
-// accelerometer and rangefinder have none here (their predicted readings need the earth field,
-// gravity-separated acceleration and terrain: not modelled), so the baseline cannot name them.
+// Software sensors: GPS horizontal position, barometer altitude and gyro rates (the recorded gyro
+// is the mean since the previous record, compared with the virtual rates' mean over the same
+// ticks). The compass, accelerometer and rangefinder have none here (their predicted readings
+// need the earth field, gravity-separated acceleration and terrain: not modelled), so the
+// baseline cannot name them.
 // "Substantial": a residual above kThresholdFactor times its 99th percentile over the normal
 // part of the flight (the first half between the arming and the accident) for kPersistSamples
 // consecutive readings; the start time is the first of them. Host only. O(readings).

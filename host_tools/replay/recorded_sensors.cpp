@@ -24,6 +24,9 @@ const rvp::core::SensorFrame& RecordedSensors::at(uint64_t t_us) {
   const bool fresh = held_.t_us == t_us && next_ > 0;
   frame_ = held_.frame;
   frame_.t_us = t_us;
+  // The IMU of a record is its mean over the ticks since the record before (proto/SPEC.md): a
+  // tick takes it from the first record at or after it (the last record's past the end).
+  if (held_.t_us != t_us && next_ < raw_.size() && next_ > 0) frame_.imu = raw_[next_].frame.imu;
   frame_.gps.fresh = fresh && held_.has_gps && held_.frame.gps.fresh;
   frame_.baro.fresh = fresh && held_.has_baro && held_.frame.baro.fresh;
   frame_.mag.fresh = fresh && held_.has_mag && held_.frame.mag.fresh;

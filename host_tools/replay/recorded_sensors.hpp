@@ -1,9 +1,11 @@
 // RecordedSensors: the log's raw sensor readings as the autopilot would have read them tick by
-// tick - each RawSensors record holds until the next (the IMU, read every tick, keeps its last
-// recorded value); a slow sensor (GPS, baro, compass, rangefinder) keeps its last recorded
-// reading through records that do not carry it, and is fresh only at the tick of a record that
-// carries a fresh reading of it. Before the first record: an IMU at rest, nothing
-// fresh. Used by the replayer (SensorSource::kRecorded) and the forensics' state replays.
+// tick. The IMU of a RawSensors record is the mean of the readings since the record before
+// (proto/SPEC.md; core/logger/imu_interval_mean.hpp), so every tick after one record up to and
+// including the next reads the next record's IMU (integrating the ticks gives the logged delta
+// angle / delta velocity); past the last record its IMU holds. A slow sensor (GPS, baro,
+// compass, rangefinder) keeps its last recorded reading through records that do not carry it, and
+// is fresh only at the tick of a record that carries a fresh reading of it. Before the first
+// record: an IMU at rest, nothing fresh. Used by the replayer (SensorSource::kRecorded) and the forensics' state replays.
 // Host only. O(records) over a replay; allocates no.
 #pragma once
 #include <cstdint>

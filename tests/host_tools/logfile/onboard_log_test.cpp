@@ -5,6 +5,7 @@
 //   - non-finite inputs never reach a decoded record (libprotobuf, every float field).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -190,6 +191,69 @@ TEST(OnboardLog, NonFiniteInputsNeverReachADecodedRecord) {
   EXPECT_GT(logger.diagnostics().nonfinite_state_ticks, 400u);
   EXPECT_GT(logger.diagnostics().nonfinite_raw_ticks, 200u);
   EXPECT_EQ(logger.diagnostics().nonfinite_event_values, 2u * 40u);
+}
+
+// The IMU of each RawSensors record is the mean of the readings since the previous record that
+// reached the log (core/logger/imu_interval_mean.hpp): with a reading that changes every tick,
+// the records sum back to the exact delta angle whatever their rate, a tick with a non-finite
+// reading is left out, and records the full ring refused leave their ticks to the next accepted
+// one (the log's next record then covers them).
+TEST(OnboardLog, RawImuIsTheMeanOverTheTicksSinceTheLastLoggedRecord) {
+  core::LoggerRing ring;
+  const core::LoggerModel m = rvp::test::synthetic_quad_model();
+  core::AdaptiveLoggerConfig cfg;
+  cfg.alpha_min = 0.3f;  // a record every third or fourth tick
+  core::AdaptiveLogger logger(ring, m, cfg);
+  rvp::test::ModelTrajectory v(m, 400);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  struct Reading {
+    uint64_t t_us;
+    bool finite;
+    double gyro_x, accel_z;
+  };
+  std::vector<Reading> fed;
+  size_t covered = 0;  // readings before this index are covered by earlier records
+  int records = 0;
+  size_t longest = 0;  // ticks covered by one record
+  for (uint32_t t = 0; t < 600; ++t) {
+    core::SensorFrame f{};
+    f.t_us = v.t_us();
+    f.imu.gyro_body_radps[0] = 0.01f * static_cast<float>(t % 37u);
+    f.imu.accel_body_mps2[2] = -9.8f + 0.001f * static_cast<float>(t % 11u);
+    const bool finite = t % 29u != 7u;
+    if (!finite) f.imu.gyro_body_radps[1] = nan;
+    fed.push_back({f.t_us, finite, f.imu.gyro_body_radps[0], f.imu.accel_body_mps2[2]});
+    logger.tick(v.t_us(), f, v.state(), v.command());
+    v.advance();
+    if (t >= 200u && t < 300u) continue;  // the writer stalls: the bulk lane fills and refuses
+    core::RingRecord r;
+    while (ring.try_pop(r)) {
+      if (r.lane == core::Lane::kGap) continue;
+      rvp::proto::LogRecord rec;
+      ASSERT_TRUE(rec.ParseFromArray(r.bytes, r.size_bytes));
+      if (!rec.has_raw_sensors()) continue;
+      const auto& raw = rec.raw_sensors();
+      double sum_g = 0.0, sum_a = 0.0;
+      int n = 0;
+      const size_t first = covered;
+      while (covered < fed.size() && fed[covered].t_us <= raw.t_us()) {
+        if (fed[covered].finite) {
+          sum_g += fed[covered].gyro_x;
+          sum_a += fed[covered].accel_z;
+          ++n;
+        }
+        ++covered;
+      }
+      longest = std::max(longest, covered - first);
+      ASSERT_GT(n, 0) << "t_us " << raw.t_us();
+      EXPECT_NEAR(raw.gyro_body_radps(0), sum_g / n, 1e-6) << "t_us " << raw.t_us() << ", " << n << " readings";
+      EXPECT_NEAR(raw.accel_body_mps2(2), sum_a / n, 1e-5) << "t_us " << raw.t_us();
+      ++records;
+    }
+  }
+  EXPECT_GT(records, 100);
+  EXPECT_GT(logger.diagnostics().refused[static_cast<int>(core::pb::RecordKind::kRawSensors)], 10u);
+  EXPECT_GT(longest, 50u) << "the record after the stall covers the refused records' ticks";
 }
 
 }  // namespace

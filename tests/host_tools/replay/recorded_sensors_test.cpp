@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/model/quad_model.hpp"
+
 namespace rvp::replay {
 namespace {
 
@@ -37,6 +39,26 @@ TEST(RecordedSensors, SlowSensorsHoldTheirLastReadingBetweenTheirRecords) {
   EXPECT_FLOAT_EQ(f2.mag.field_body_ga[0], 0.2f);
   EXPECT_FLOAT_EQ(f2.baro.alt_m, 12.5f);  // still the record-0 reading
   EXPECT_FALSE(rs.at(7500).mag.fresh);    // held between records, not fresh again
+}
+
+// A record's IMU is the mean over the ticks since the record before (the logger's
+// ImuIntervalMean): the ticks between two records read the later record's IMU, so the replay
+// integrates the logged delta angle; before the first record the IMU is at rest, past the last
+// its IMU holds.
+TEST(RecordedSensors, ImuOfARecordCoversTheTicksSinceTheRecordBefore) {
+  std::vector<RawSensorSample> raw(2);
+  raw[0].t_us = 2500;
+  raw[0].frame.imu.gyro_body_radps[0] = 0.1f;
+  raw[1].t_us = 10000;  // mean over the three ticks 5000, 7500, 10000
+  raw[1].frame.imu.gyro_body_radps[0] = 0.7f;
+  RecordedSensors rs(raw);
+  EXPECT_FLOAT_EQ(rs.at(0).imu.gyro_body_radps[0], 0.0f);
+  EXPECT_FLOAT_EQ(rs.at(0).imu.accel_body_mps2[2], -rvp::core::model::kGravityMps2);
+  EXPECT_FLOAT_EQ(rs.at(2500).imu.gyro_body_radps[0], 0.1f);
+  float angle = 0.0f;
+  for (uint64_t t = 5000; t <= 10000; t += 2500) angle += rs.at(t).imu.gyro_body_radps[0] * 0.0025f;
+  EXPECT_FLOAT_EQ(angle, 3.0f * 0.7f * 0.0025f);
+  EXPECT_FLOAT_EQ(rs.at(12500).imu.gyro_body_radps[0], 0.7f);
 }
 
 }  // namespace
