@@ -15,6 +15,7 @@
 // Host only. Complexity O(ticks); allocates the output trace.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/control/estimator.hpp"
@@ -33,11 +34,12 @@ struct StateReplaySample {
   double sf_ned_mps2[3] = {0.0, 0.0, 0.0};
   // The recorded compass's heading through this filter's attitude (the estimator's own yaw
   // reference, calibrated field, declination applied); NaN where the record has no fresh reading.
-  double mag_heading_rad = 0.0;
+  double mag_heading_rad = std::numeric_limits<double>::quiet_NaN();
   // The same calibrated field rotated to NED by this filter's attitude, gauss (NaN: no reading).
   // With the compass off it is the earth's field plus any spoofed offset, whatever the heading:
   // a body-frame offset along the field does not turn the heading but does change this vector.
-  double mag_ned_ga[3] = {0.0, 0.0, 0.0};
+  double mag_ned_ga[3] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                          std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct StateReplayOptions {

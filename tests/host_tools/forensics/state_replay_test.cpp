@@ -2,6 +2,8 @@
 // vehicle's did - its GPS latency compensation is the logged GPS_DELAY_MS, not the default.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "host_tools/forensics/state_replay.hpp"
 
 namespace rvp::forensics {
@@ -26,6 +28,13 @@ TEST(CalibratedConfig, GpsDelayIsTheLoggedParameterBeforeArming) {
 
 TEST(CalibratedConfig, GpsDelayDefaultsToTheParameterTables) {
   EXPECT_NEAR(calibrated_config(rover_log({ReplayEvent::arm(2000000, true)})).gps_delay_s, 0.150f, 1e-6f);
+}
+
+// A sample without a compass reading says so (NaN), as the consumers test: 0 is a heading.
+TEST(StateReplaySample, NoCompassReadingByDefault) {
+  const StateReplaySample s;
+  EXPECT_TRUE(std::isnan(s.mag_heading_rad));
+  for (double m : s.mag_ned_ga) EXPECT_TRUE(std::isnan(m));
 }
 
 }  // namespace
