@@ -24,10 +24,8 @@ rvp_add_gtest(host_tools_nonspoofing_suite_e2e_test
   LIBS rvp_attack_case_support HOST_ONLY)
 # The spoofing cases of the attack suite, one per spoofed sensor kind (issue 7, Table V).
 rvp_add_gtest(host_tools_spoofing_suite_e2e_test
-  SOURCES spoofing_suite_e2e_test.cpp ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid/profile_flights.cpp
-  LIBS rvp_diagnosis rvp_replay_eval rvp_sysid HOST_ONLY)
-target_compile_definitions(host_tools_spoofing_suite_e2e_test PRIVATE RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
-target_include_directories(host_tools_spoofing_suite_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid)
+  SOURCES spoofing_suite_e2e_test.cpp
+  LIBS rvp_attack_case_support HOST_ONLY)
 # The CLI path of `rvplayer eval attacks` on a two-case rover suite (a few seconds).
 add_test(NAME host_tools_eval_attacks_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_attacks_test.sh $<TARGET_FILE:rvplayer>

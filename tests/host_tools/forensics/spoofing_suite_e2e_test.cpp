@@ -13,26 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
-#include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
-#include "host_tools/sysid/sysid_run.hpp"
-#include "tests/host_tools/sysid/profile_flights.hpp"
+#include "tests/host_tools/forensics/attack_case_support.hpp"
 
 namespace rvp::forensics {
 namespace {
 
 const rvp::core::LoggerModel& model_for(rvp::proto::VehicleType vehicle) {
-  auto identify = [](rvp::proto::VehicleType v, const std::string& prefix) {
-    rvp::sysid::SysidRequest r;
-    r.vehicle = v;
-    r.fit = {rvp::sysid::test::profile_dir(prefix + "_steps", 1, 30.0),
-             rvp::sysid::test::profile_dir(prefix + "_turns", 2, 30.0)};
-    return rvp::logfile::logger_model_from(rvp::sysid::run_sysid(r).file);
-  };
-  static const rvp::core::LoggerModel quad = identify(rvp::proto::VEHICLE_QUAD, "profile_quad");
-  static const rvp::core::LoggerModel rover = identify(rvp::proto::VEHICLE_ROVER, "profile_rover");
+  static const rvp::core::LoggerModel quad = test::identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad");
+  static const rvp::core::LoggerModel rover = test::identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover");
   return vehicle == rvp::proto::VEHICLE_ROVER ? rover : quad;
 }
 
@@ -69,9 +59,7 @@ std::string describe(const Diagnosis& d) {
 class SpoofingSuite : public ::testing::TestWithParam<SpoofCase> {};
 
 TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
-  rvp::proto::Scenario sc =
-      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/" + GetParam().name + ".txtpb");
-  sc.set_duration_s(GetParam().duration_s);
+  rvp::proto::Scenario sc = test::attack_case(GetParam().name, GetParam().duration_s);
   if (GetParam().initial_yaw_deg != 0.0) sc.set_initial_yaw_deg(GetParam().initial_yaw_deg);
   if (GetParam().seed != 0) sc.set_seed(GetParam().seed);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
@@ -124,8 +112,7 @@ INSTANTIATE_TEST_SUITE_P(
 // every sensor is genuine, so the validation must verify them all, the IMU included (its
 // gyro-integrated yaw against the GPS course starts from the heading at the arming, not north).
 TEST(SpoofingSuite, RoverArmedFacingEastWithTamperingIsNotSpoofing) {
-  rvp::proto::Scenario sc =
-      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/attacks/p04_rover_square_str_rat_max.txtpb");
+  rvp::proto::Scenario sc = test::attack_case("p04_rover_square_str_rat_max", 20.0);  // accident at 15.4 s
   sc.set_initial_yaw_deg(90.0);
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
