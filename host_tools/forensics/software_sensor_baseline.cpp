@@ -87,7 +87,7 @@ SoftwareSensorResult software_sensor_baseline(const replay::ReplayInput& in, con
     double g2 = 0.0;
     for (int i = 0; i < 3; ++i) {
       const double rate = rate_n > 0 ? rate_sum[i] / rate_n : static_cast<double>(s.rates_body_radps[i]);
-      g2 += std::pow(f.imu.gyro_body_radps[i] - rate, 2);
+      g2 += std::pow(static_cast<double>(f.imu.gyro_body_radps[i]) - rate, 2);
     }
     gyro.push_back({t, std::sqrt(g2)});
   }
