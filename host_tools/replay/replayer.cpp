@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "core/math/basic.hpp"
 #include "host_tools/fieldsim/autopilot_port.hpp"
@@ -118,7 +119,7 @@ class ReplayRun {
     match_end_us_ = std::min(recorded_t_end_us_, first_change_us(in, p));
   }
 
-  ReplayOutcome run();
+  ReplayOutcome run();  // once per ReplayRun (the outcome is moved out)
 
  private:
   void schedule_events();
@@ -370,7 +371,7 @@ ReplayOutcome ReplayRun::run() {
   out_.normal_matched = out_.pre_accident.samples == 0 ||
                         (out_.pre_accident.mean_pos_m <= o_.match_pos_m &&
                          out_.pre_accident.mean_att_deg <= o_.match_att_deg);
-  return out_;
+  return std::move(out_);  // a run is used once: moving the trace out saves a copy of it
 }
 
 }  // namespace
