@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/basic.hpp"
+
 namespace rvp::fieldsim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double d(float x) { return static_cast<double>(x); }
 
@@ -15,8 +15,6 @@ double norm3(const float a[3], const float b[3]) {
   for (int i = 0; i < 3; ++i) s += (d(a[i]) - d(b[i])) * (d(a[i]) - d(b[i]));
   return std::sqrt(s);
 }
-
-double wrapped(double a) { return std::remainder(a, 2.0 * kPi); }  // into [-pi, pi]
 
 // Horizontal distance of p from the line through the leg (origin == dest: from the point).
 double crosstrack_m(const rvp::core::NavTarget& t, const float p[3]) {
@@ -62,7 +60,7 @@ ControllerSample controller_sample_of(const TickRecord& r, bool rover) {
   at(Controller::kPosition) = static_cast<float>(norm3(nav.pos_ned_m, e.pos_ned_m));
   at(Controller::kVelocity) = static_cast<float>(norm3(nav.vel_ned_mps, e.vel_ned_mps));
   double ang = 0.0;
-  for (int i = 0; i < 3; ++i) ang = std::max(ang, std::fabs(wrapped(d(att.euler_rad[i]) - d(e.euler_rad[i]))));
+  for (int i = 0; i < 3; ++i) ang = std::max(ang, std::fabs(d(rvp::math::wrap_pi(att.euler_rad[i] - e.euler_rad[i]))));
   at(Controller::kAttitude) = static_cast<float>(ang);
   at(Controller::kRate) = static_cast<float>(norm3(att.rates_body_radps, e.rates_body_radps));
   return s;

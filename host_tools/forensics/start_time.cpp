@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "host_tools/forensics/percentile.hpp"
 
 namespace rvp::forensics {
 namespace {
@@ -21,12 +24,7 @@ std::vector<double> box(const std::vector<double>& x, size_t w) {
   return y;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-  return v[mid];
-}
+double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }  // upper median
 
 // Centred running median of width w (shrinking at the ends): a baseline the surge cannot drag.
 std::vector<double> running_median(const std::vector<double>& x, size_t w) {
