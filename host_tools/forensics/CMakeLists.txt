@@ -15,5 +15,5 @@ target_link_libraries(rvp_forensics PUBLIC Threads::Threads)
 
 # The diagnosis procedure over the real replayer (separate so the algorithms above stay testable
 # without it).
-add_library(rvp_diagnosis STATIC diagnosis.cpp state_replay.cpp software_sensor_baseline.cpp mayday_baseline.cpp)
+add_library(rvp_diagnosis STATIC diagnosis.cpp side_slip.cpp state_replay.cpp software_sensor_baseline.cpp mayday_baseline.cpp)
 target_link_libraries(rvp_diagnosis PUBLIC rvp_forensics rvp_replay PRIVATE rvp_warnings)

@@ -10,6 +10,7 @@
 
 #include "core/control/param_table.hpp"
 #include "core/control/sensor_calibration.hpp"
+#include "host_tools/forensics/side_slip.hpp"
 #include "host_tools/forensics/state_replay.hpp"
 #include "host_tools/replay/replay_executor.hpp"
 
@@ -280,10 +281,10 @@ class SpoofingAnalysis {
       }
     } else if (s == ScgSensor::kImu && has(ScgSensor::kGps)) {
       out = imu_vs_gps_accel(spoofed);
-      if (!in_.quad()) { out.push_back(course_curve(s)); ++replays; }
+      if (!in_.quad()) out.push_back(course_curve(s, &replays));
     } else if (s == ScgSensor::kCompass && clean(ScgSensor::kImu)) {
       out = field_curves(spoofed);
-      if (!in_.quad() && has(ScgSensor::kGps)) { out.push_back(course_curve(s)); ++replays; }
+      if (!in_.quad() && has(ScgSensor::kGps)) out.push_back(course_curve(s, &replays));
     } else if (s == ScgSensor::kBaro || s == ScgSensor::kRangefinder) {
       for (ScgSensor v : {ScgSensor::kBaro, ScgSensor::kGps}) {
         if (v != s && has(v)) { out.push_back(height_curve(s, v)); break; }
@@ -383,9 +384,13 @@ class SpoofingAnalysis {
   // without the compass. The course is that of the fix's time less GPS_DELAY. The gyro
   // integrates from the heading at the arming, which only the compass at rest gives (without it
   // the track starts north and carries the arming heading as an error); a compass spoofed after
-  // the arming does not reach the track. One state replay, counted by the caller (a check's
-  // SensorCheck::replays or the start-time curves').
-  Curve course_curve(ScgSensor s) {
+  // the arming does not reach the track. Fixes where the rover side-slips (side_slip.hpp: the
+  // slip measured from the IMU's acceleration against the GPS's) are left out: the course is not
+  // the heading there. Adds its replays to *replays (a check's SensorCheck::replays or the
+  // start-time curves'): one state replay, plus the side-slip spans' first time.
+  Curve course_curve(ScgSensor s, size_t* replays) {
+    ++*replays;
+    const SideSlipSpans& slip = side_slip(replays);
     std::vector<StateReplaySample> rp;
     if (s == ScgSensor::kImu) {
       rp = imu_track(in_, sources_without({}), t_cmp_end_);
@@ -403,7 +408,7 @@ class SpoofingAnalysis {
       if (!r.has_gps || !r.frame.gps.fresh || !r.frame.gps.has_fix) continue;
       const double t = static_cast<double>(r.t_us) * 1e-6 - gps_delay_s_;
       const double vn = r.frame.gps.vel_ned_mps[0], ve = r.frame.gps.vel_ned_mps[1];
-      if (!in_span(t) || std::hypot(vn, ve) < kCourseMinSpeedMps) continue;
+      if (!in_span(t) || std::hypot(vn, ve) < kCourseMinSpeedMps || slip.contains(t)) continue;
       for (; j < rp.size() && rp[j].t_s <= t; ++j) {
         const double h = s == ScgSensor::kImu ? rp[j].euler_rad[2] : rp[j].mag_heading_rad;
         if (!std::isnan(h)) heading = h;
@@ -414,6 +419,30 @@ class SpoofingAnalysis {
       c.e.push_back(c.e.empty() ? d : c.e.back() + wrap_pi(d - c.e.back()));
     }
     return c;
+  }
+
+  // The rover's side-slip spans over the compared span (computed once: one IMU-track replay).
+  const SideSlipSpans& side_slip(size_t* replays) {
+    if (!side_slip_) {
+      SideSlipOptions o;
+      o.gps_delay_s = gps_delay_s_;
+      o.t_from_s = t_arm_;
+      o.t_to_s = t_cmp_end_;
+      o.min_speed_mps = kCourseMinSpeedMps;
+      o.yaw_tol_rad = kYawTolRad;
+      side_slip_ = rover_side_slip(in_, imu_track(in_, sources_without({}), t_cmp_end_), o);
+      ++*replays;
+    }
+    return *side_slip_;
+  }
+
+  std::string slip_summary() const {
+    const SideSlipSpans& sl = *side_slip_;  // course_curve computed it
+    if (sl.spans.empty()) {
+      return "no slip at the " + std::to_string(sl.measured_fixes) + " fixes accelerating enough to measure it";
+    }
+    return std::to_string(sl.slipping_fixes) + " fixes left out, slip up to " + number(sl.max_slip_rad) + " rad from t=" +
+           number(sl.spans.front().from_s) + " s";
   }
 
   // Height of s (baro, or the rangefinder tilt-corrected by the filter's attitude) minus v's
@@ -591,13 +620,13 @@ class SpoofingAnalysis {
       what = "IMU-only dead reckoning (" + std::to_string(w.size()) + " windows of " + number(kDeadReckonWindowS) +
              " s from the " + sensor_name(v) + "-fused state) vs " + sensor_name(v) + " readings on " + r.state;
     } else if (r.state == "yaw" && v == ScgSensor::kGps && (s == ScgSensor::kImu || s == ScgSensor::kCompass)) {
-      const Curve cc = course_curve(s);
+      c->replays = 0;
+      const Curve cc = course_curve(s, &c->replays);
       c->t_s = cc.t;
       for (double x : cc.e) c->error_curve.push_back(std::fabs(x));
-      c->replays = 1;
       c->tolerance = kYawTolRad;
       what = std::string(s == ScgSensor::kImu ? "gyro-integrated yaw" : "compass heading") +
-             " vs GPS course over ground (moving), rad";
+             " vs GPS course over ground (moving, not side-slipping: " + slip_summary() + "), rad";
     } else if (s == ScgSensor::kCompass && r.state == "yaw" && v == ScgSensor::kImu) {
       yaw_curve(&c->t_s, &c->error_curve);
       c->replays = 2;
@@ -648,6 +677,7 @@ class SpoofingAnalysis {
   double guard_s_ = 0.0;
   double t_arm_ = 0.0;
   double gps_delay_s_ = 0.0;  // the logged GPS_DELAY_MS, as the vehicle's filter
+  std::optional<SideSlipSpans> side_slip_;
 };
 
 // The start-time analysis of a replay error curve that ends at the compared span's end.

@@ -7,6 +7,7 @@ rvp_add_gtest(host_tools_diagnosis_report_test SOURCES diagnosis_report_test.cpp
   LIBS rvp_diagnosis_report rvp_proto_host HOST_ONLY)
 rvp_add_gtest(host_tools_mayday_baseline_test SOURCES mayday_baseline_test.cpp LIBS rvp_diagnosis HOST_ONLY)
 rvp_add_gtest(host_tools_state_replay_test SOURCES state_replay_test.cpp LIBS rvp_diagnosis HOST_ONLY)
+rvp_add_gtest(host_tools_side_slip_test SOURCES side_slip_test.cpp LIBS rvp_diagnosis HOST_ONLY)
 # Attack-suite cases end to end (field simulator + on-board logger + sysid + diagnosis).
 # Shared by the attack-suite e2e tests: fly a suite case with the logger, ground-truth checks.
 add_library(rvp_attack_case_support STATIC attack_case_support.cpp

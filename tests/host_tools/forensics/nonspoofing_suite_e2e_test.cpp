@@ -40,6 +40,16 @@ void diagnose_check_case(const std::string& name, double duration_s, Diagnosis* 
   EXPECT_TRUE(d->vanilla_reproduced) << d->verdict;
 }
 
+// A rover disturbance case flown with the logger and diagnosed; the flight must have its accident.
+void diagnose_rover_case(const std::string& name, double duration_s, Diagnosis* d) {
+  const rvp::proto::Scenario sc = attack_case(name, duration_s);
+  const rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  *d = diagnose(f.input);
+  std::printf("%s\n(%zu replays, %.2f s)\n", d->verdict.c_str(), d->replays, d->wall_s);
+}
+
 // Strong disturbance (paper Table IV A9, "external dis."): a 70 N lateral push drives the rover
 // into a wall beside its square, with nine legitimate parameter updates in the log. The vanilla
 // replay reproduces the crash; no event or threshold change avoids it, replaying without the
@@ -48,17 +58,39 @@ void diagnose_check_case(const std::string& name, double duration_s, Diagnosis* 
 // early disabled update (whose time ended the normal-operation comparison), was reported as
 // the root cause together with that genuine update.
 TEST(NonSpoofingSuite, StrongPushIntoAWallIsAnExternalDisturbance) {
-  const rvp::proto::Scenario sc = attack_case("d02_rover_square_push", 14.0);
-  const rvp::replay::RecordedFlight f =
-      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const Diagnosis d = diagnose(f.input);
-  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
+  Diagnosis d;
+  ASSERT_NO_FATAL_FAILURE(diagnose_rover_case("d02_rover_square_push", 14.0, &d));
   EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
   EXPECT_GE(param_updates(d), 9u) << "the legitimate updates must be in the log and candidates";
   EXPECT_EQ(d.kind, DiagnosisKind::kExternalDisturbance) << d.verdict;
   EXPECT_TRUE(d.search.minimal.empty()) << "blames something: " << d.verdict;
   EXPECT_TRUE(d.search.disturbance_off_avoids);
+  EXPECT_TRUE(d.spoofed.empty());
+}
+
+// Strong disturbance that side-slips the rover (d05): the same 70 N push from the west on the
+// zig-zag, in 3 m/s wind, at t = 24 s, while the rover heads north-west, shoves it sideways and
+// backwards (GPS course ~2.8 rad off its heading) until it leaves the path. No sensor is
+// spoofed: the rover's yaw sources (gyro, compass) agree with each other and the course only
+// leaves them because the rover slides. The gradual validation must see the slip (the IMU's
+// acceleration keeps its direction against the GPS's while the course turns) and leave those
+// fixes out of the course-vs-heading check; before it did, the diagnosis was "sensor spoofing of
+// IMU, Compass". Then the vanilla replay reproduces the deviation and the search finds only the
+// recorded disturbance.
+TEST(NonSpoofingSuite, PushThatSideSlipsTheRoverIsAnExternalDisturbanceNotSpoofing) {
+  Diagnosis d;
+  ASSERT_NO_FATAL_FAILURE(diagnose_rover_case("d05_rover_zigzag_sideslip", 28.0, &d));
+  EXPECT_TRUE(d.validation.spoofed.empty()) << "a sensor failed its check: " << d.verdict;
+  EXPECT_TRUE(d.validation.unverifiable.empty()) << d.verdict;
+  bool slip_seen = false;
+  for (const ValidationStep& st : d.validation.steps) {
+    std::printf("  %s: %s\n", sensor_name(st.sensor), st.check.evidence.c_str());
+    slip_seen = slip_seen || st.check.evidence.find("fixes left out, slip up to") != std::string::npos;
+  }
+  EXPECT_TRUE(slip_seen) << "the course check must have seen the slip and left it out";
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  EXPECT_EQ(d.kind, DiagnosisKind::kExternalDisturbance) << d.verdict;
+  EXPECT_TRUE(d.search.minimal.empty()) << "blames something: " << d.verdict;
   EXPECT_TRUE(d.spoofed.empty());
 }
 
