@@ -9,6 +9,7 @@ target_sources(rvp_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/rate_policy.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/step_deviation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/imu_interval_mean.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/observed_rates.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/disturbance_observer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/record_builder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_record_encoder.cpp

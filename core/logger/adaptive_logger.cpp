@@ -215,10 +215,11 @@ AdaptiveLoggerDiagnostics AdaptiveLogger::diagnostics() const noexcept {
   return d;
 }
 
-// 640: the ShadowPrediction (a VehicleState) and the running mean of d^ added ~84 B to the 504 B
-// (M4) of before, the IMU interval mean (imu_interval_mean.hpp) 28 B more; the M4 logger total
-// stays < 16 KiB (platform/stm32/firmware/README.md).
-static_assert(sizeof(AdaptiveLogger) <= 640, "AdaptiveLogger RAM budget (excluding the ring)");
+// 672: the ShadowPrediction (a VehicleState) and the running mean of d^ added ~84 B to the 504 B
+// (M4) of before, the model-aided rates (observed_rates.hpp) and the IMU interval mean
+// (imu_interval_mean.hpp) ~56 B more; the M4 logger total stays < 16 KiB
+// (platform/stm32/firmware/README.md).
+static_assert(sizeof(AdaptiveLogger) <= 672, "AdaptiveLogger RAM budget (excluding the ring)");
 static_assert(pb::kMaxFramedStateBytes <= RingRecord::kMaxPayloadBytes, "State fits a ring slot");
 static_assert(pb::kMaxFramedDisturbanceBytes <= RingRecord::kMaxPayloadBytes, "Disturbance fits a slot");
 static_assert(pb::kMaxFramedEventBytes <= RingRecord::kMaxPayloadBytes, "Event fits a ring slot");

@@ -5,7 +5,8 @@
 //      counted, and resets the shadow model (NaN never reaches the log); raw sensor readings
 //      with a NaN/inf are not logged that tick (counted);
 //   2. DisturbanceObserver: d^ (Eq. 3, averaged since the last Disturbance record) and E^i(t),
-//      the drift of the prediction the replayer would make since its last synchronisation —
+//      the drift (against the observed state: model-aided body rates, observed_rates.hpp) of the
+//      prediction the replayer would make since its last synchronisation —
 //      model + the last LOGGED d^ (zero-order hold), re-anchored at every Disturbance and State
 //      record (our reading of Eq. 4-5: core/logger/step_deviation.hpp ShadowPrediction — the
 //      same code sysid profiles E_max with);

@@ -21,7 +21,8 @@ DisturbanceObserver::DisturbanceObserver(const LoggerModel& model, uint32_t loop
       // inv_dt = f_m is exact in binary32, so the finite difference is scaled exactly.
       dt_s_(1.0f / static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)),
       inv_dt_(static_cast<float>(loop_rate_hz == 0u ? 1u : loop_rate_hz)),
-      shadow_(model_vehicle(model.vehicle)) {
+      shadow_(model_vehicle(model.vehicle)),
+      observed_(dt_s_) {
   lag_ = model.vehicle == pb::VehicleType::kRover ? model::rover_command_lag(model.rover, dt_s_)
                                                   : model::quad_command_lag(model.quad, dt_s_);
 }
@@ -38,9 +39,16 @@ VehicleState DisturbanceObserver::derivative(const VehicleState& s, const Actuat
 
 DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const ActuatorCommand& u) noexcept {
   DisturbanceEstimate est{};
-  if (has_prev_) {
+  if (!has_prev_) {
+    observed_.reset();
+    (void)observed_.observe(s, nullptr, held_);
+  } else {
     const ActuatorCommand z = lag_.push(prev_u_);
-    const VehicleState deriv_prev = derivative(prev_s_, z);
+    // The model derivative at the previous OBSERVED state (raw position, velocity, attitude;
+    // model-aided rates, observed_rates.hpp): what the filter and the shadow step with. d^ takes
+    // its finite differences from the raw states.
+    const VehicleState prev_obs = observed_.apply(prev_s_);
+    const VehicleState deriv_prev = derivative(prev_obs, z);
     const HeldDisturbance d = step_disturbance(model_vehicle(model_.vehicle), prev_s_, deriv_prev, s, inv_dt_);
     for (int i = 0; i < 3; ++i) {
       sum_d_[i] += d.lin_accel_ned_mps2[i];
@@ -52,17 +60,18 @@ DisturbanceEstimate DisturbanceObserver::update(const VehicleState& s, const Act
       est.lin_accel_ned_mps2[i] = sum_d_[i] * inv_n;
       est.ang_accel_body_radps2[i] = sum_d_[3 + i] * inv_n;
     }
+    const VehicleState obs = observed_.observe(s, deriv_prev.rates_body_radps, held_);
     if (!shadow_.anchored()) {
-      shadow_.anchor(prev_s_);
+      shadow_.anchor(prev_obs);
     }
-    // A shadow anchored since the last advance sits at prev_s_ (every anchor here is prev_s_):
-    // the model derivative there is deriv_prev, bit for bit — not evaluated twice.
+    // A shadow anchored since the last advance sits at prev_obs (every anchor here is the
+    // observed s(t-1)): the model derivative there is deriv_prev, bit for bit — not evaluated twice.
     if (shadow_.fresh()) {
       shadow_.advance(deriv_prev, held_, dt_s_);
     } else {
       shadow_.advance(derivative(shadow_.state(), z), held_, dt_s_);
     }
-    shadow_.deviation(s, est.pred_err);
+    shadow_.deviation(obs, est.pred_err);
     est.valid = true;
   }
   prev_s_ = s;

@@ -4,7 +4,10 @@
 // (paper Eq. 3, core/logger/step_deviation.hpp), averaged since the last logged sample; and it
 // advances the ShadowPrediction (step_deviation.hpp) — the open-loop prediction the REPLAYER would
 // make from its last synchronisation with model + the last LOGGED disturbance (zero-order hold) —
-// whose drift from s(t) is E^i(t) of Eq. 4-5. The logger tells the observer what it logged:
+// whose drift from the observed state s~(t) (s(t) with model-aided body rates, ObservedRates in
+// core/logger/observed_rates.hpp, so gyro white noise does not drive the rate) is E^i(t) of
+// Eq. 4-5. The model derivative is evaluated at s~(t-1) for d^, the rate filter and the shadow;
+// d^'s finite differences use the raw states. The logger tells the observer what it logged:
 // hold() (a Disturbance record: new held value, shadow re-anchored) and anchor() (a State record:
 // shadow re-anchored). Until then the held disturbance is 0 (the replayer's too). reset() (after a
 // non-finite input) forgets the state history and the shadow (re-anchored on the next valid
@@ -23,13 +26,15 @@
 //
 // The first tick after construction or reset() has no previous state: valid() is false.
 // float32, core/math only. Complexity O(1) (one model derivative). Allocates no. Callable from:
-// the control context (one owner). RAM: ~270 B. Cost: two model derivatives per tick.
+// the control context (one owner). RAM: ~300 B. Cost: two model derivatives per tick (one on the
+// tick after a re-anchor).
 #pragma once
 #include <cstdint>
 
 #include "core/control/sensor_frame.hpp"
 #include "core/control/vehicle_state.hpp"
 #include "core/logger/logger_model.hpp"
+#include "core/logger/observed_rates.hpp"
 #include "core/logger/step_deviation.hpp"
 #include "core/model/command_lag.hpp"
 
@@ -68,7 +73,7 @@ class DisturbanceObserver {
   // Complexity O(1). Allocates no. Callable from: the control context.
   void anchor() noexcept {
     if (has_prev_) {
-      shadow_.anchor(prev_s_);
+      shadow_.anchor(observed_.apply(prev_s_));
     }
   }
 
@@ -99,6 +104,7 @@ class DisturbanceObserver {
   HeldDisturbance held_{};
   model::CommandLag lag_;
   ShadowPrediction shadow_;
+  ObservedRates observed_;
   float sum_d_[6] = {};  // sum of per-tick d^ since the last hold(): lin N E D, ang p q r
   uint32_t n_sum_ = 0u;
 };

@@ -65,10 +65,11 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
 // ShadowPrediction — THE deviation E^i(t) that decides the logging rate (Eq. 4-5), shared by the
 // logger (DisturbanceObserver) and sysid's E_max profiling (host_tools/sysid/model_evaluation.cpp).
 //
-//   anchor:   s^(t_a) = s(t_a)                        at every record the replayer learns from
+//   anchor:   s^(t_a) = s~(t_a)                       at every record the replayer learns from
 //   advance:  s^(t)   = step(s^(t-1), z(t)) + dt * [0, d_held, 0, d_held]    (explicit Euler,
 //             the replayer's VirtualVehicle::step in the same operation order)
-//   E^i(t)    = |s^(t)_i - s(t)_i|  (shadow minus measured; yaw wrapped; rover: states its model does not use are 0)
+//   E^i(t)    = |s^(t)_i - s~(t)_i|  (shadow minus observed; yaw wrapped; rover: states its model does not use are 0)
+//   s~(t)     = s(t) with model-aided body rates (observed_rates.hpp; see "what is measured" below)
 //
 // WHY NOT THE ONE-STEP DEVIATION (the definition before): |s(t) - step(s(t-1))| is dominated by
 // per-tick estimator / gyro noise (velocity differences at 400 Hz), and E_max = Q3 + 1.5 IQR of
@@ -86,6 +87,13 @@ StepDeviation step_deviation(model::ModelVehicle vehicle, const VehicleState& pr
 // of the paper's model prediction. In flight the held disturbance removes what the replayer
 // already knows, so a steady wind costs nothing once logged and a gust of the size of the
 // profile's normal drift drives alpha to 1 (f_m).
+// WHAT IS "MEASURED": both callers anchor the shadow at, and compare it with, the OBSERVED state
+// (core/logger/observed_rates.hpp): s(t) with its body rates replaced by a model-aided
+// first-order estimate (tau 25 ms). Against the raw gyro the rate E^i was |n(t) - n(t_a)| of
+// the gyro white noise plus the drift, which kept alpha at ~0.3-0.4 in any flight (measured
+// ~167 Disturbance samples/s on the quad missions); against the observed rates it is the drift
+// plus ~1/4 of that noise (~48 samples/s), and an unpredicted angular acceleration still shows
+// after ~tau.
 // float32, core/math only. Complexity O(12) per call. Allocates no. Callable from: its owner.
 class ShadowPrediction {
  public:

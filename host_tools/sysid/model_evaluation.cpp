@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/logger/observed_rates.hpp"
 #include "core/logger/rate_policy.hpp"
 #include "core/logger/step_deviation.hpp"
 #include "core/math/basic.hpp"
@@ -52,23 +53,31 @@ TraceEvaluation evaluate_trace(const rvp::core::model::IdentifiedModel& m, const
   ev.one_step.assign(n, StateArray{});
   ev.logger_e.assign(n, StateArray{});
   const auto rate_hz = static_cast<uint32_t>(std::lround(1.0 / t.dt_s()));
-  // E^i for E_max: the logger's ShadowPrediction (core/logger/step_deviation.hpp), anchored at
+  // E^i for E_max: the logger's ShadowPrediction (core/logger/step_deviation.hpp) against the
+  // logger's observed state (core/logger/observed_rates.hpp: model-aided body rates), anchored at
   // every State record of the default base rate (the logger's own FixedRateSchedule) and carrying
   // no disturbance — the model's normal unaided drift over one base interval.
   const rvp::core::HeldDisturbance no_disturbance{};
   rvp::core::ShadowPrediction shadow(m.vehicle);
+  rvp::core::ObservedRates observed(dt);
+  VehicleState prev_obs{};
   rvp::core::FixedRateSchedule anchors(rate_hz, rvp::core::kDefaultStateRateMhz);
   for (size_t k = 0; k < n; ++k) {
     const VehicleState& s = t.samples[k].est;
     raw[k] = to_array(rvp::core::model::model_derivative(m, s, z[k]));
     ev.state[k] = to_array(s);
+    const VehicleState obs =
+        k == 0 ? observed.observe(s, nullptr, no_disturbance)
+               : observed.observe(s, rvp::core::model::model_derivative(m, prev_obs, z[k]).rates_body_radps,
+                                  no_disturbance);
+    prev_obs = obs;
     if (k >= 1 && shadow.anchored()) {
       shadow.advance(rvp::core::model::model_derivative(m, shadow.state(), z[k]), no_disturbance, dt);
       float e[rvp::core::kStepStateCount];
-      shadow.deviation(s, e);
+      shadow.deviation(obs, e);
       for (size_t i = 0; i < 12; ++i) ev.logger_e[k][i] = e[i];
     }
-    if (anchors.step()) shadow.anchor(s);
+    if (anchors.step()) shadow.anchor(obs);
     if (k == 0) continue;
     if (!ev.measured.valid[k]) continue;
     const StateArray pred = to_array(rvp::core::model::model_step(m, t.samples[k - 1].est, z[k], dt));

@@ -10,4 +10,5 @@ rvp_add_gtest(core_logger_priority_ring_stress_test SOURCES priority_ring_stress
 rvp_add_gtest(core_logger_rate_policy_test SOURCES rate_policy_test.cpp LIBS rvp_core rvp_warnings)
 rvp_add_gtest(core_logger_disturbance_observer_test SOURCES disturbance_observer_test.cpp LIBS rvp_core rvp_warnings)
 rvp_add_gtest(core_logger_imu_interval_mean_test SOURCES imu_interval_mean_test.cpp LIBS rvp_core rvp_warnings)
+rvp_add_gtest(core_logger_observed_rates_test SOURCES observed_rates_test.cpp LIBS rvp_core rvp_warnings)
 rvp_add_gtest(core_logger_adaptive_logger_test SOURCES adaptive_logger_test.cpp LIBS rvp_core rvp_warnings)

@@ -117,13 +117,24 @@ TEST(AdaptiveLogger, SteadyDisturbanceIsLoggedOnceThenHeld) {
   for (const Popped& p : out) {
     if (p.kind == kDist) dist_t.push_back(p.t_us / 2500u);  // tick index
   }
-  // Tick 2 (alpha 0.375 + 0.75 crosses 1), the gust's second tick (0.35 + 0.7) and tick 1004
-  // (the new force); at most one rounding-driven sample in the remaining ~1000 ticks.
+  // Tick 2 (alpha 0.375 + 0.75 crosses 1); then at most two samples while the model-aided rates
+  // (observed_rates.hpp) settle: in the 2 ticks before the first sample they lagged the then
+  // unheld angular force, and the shadow anchored there sees that lag decay over ~tau (measured:
+  // ticks 16 and 58). Nothing more until the gust: its second tick (0.35 + 0.7) and tick 1004
+  // (the new force; it is linear, so no rate settling); at most one rounding-driven sample in
+  // the remaining ~1000 ticks.
+  std::vector<uint64_t> settle, gust;
+  for (uint64_t t : dist_t) {
+    if (t > 2u && t < 100u) settle.push_back(t);
+    if (t >= 100u) gust.push_back(t);
+  }
   ASSERT_GE(dist_t.size(), 3u);
-  ASSERT_LE(dist_t.size(), 4u);
   EXPECT_EQ(dist_t[0], 2u);
-  EXPECT_EQ(dist_t[1], 1002u);
-  EXPECT_EQ(dist_t[2], 1004u);
+  EXPECT_LE(settle.size(), 2u);
+  ASSERT_GE(gust.size(), 2u);
+  ASSERT_LE(gust.size(), 3u);
+  EXPECT_EQ(gust[0], 1002u);
+  EXPECT_EQ(gust[1], 1004u);
   const AdaptiveLoggerDiagnostics d = logger.diagnostics();
   EXPECT_LE(d.alpha_histogram[kAlphaHistogramBins - 1], 3u);
   EXPECT_GE(d.alpha_histogram[0], 1990u);
@@ -169,7 +180,7 @@ TEST(AdaptiveLogger, NoisyCalmFlightLogsDisturbanceAtALowRateAndAStepRaisesItToF
       if (out[k].kind != kDist) continue;
       if (t >= 400 && t < 2000) ++calm;            // 4 s of calm flight after the first second
       if (t >= 2000 && t < 2040) ++step_window;    // the step's first 0.1 s
-      if (t >= 3000 && t < 3002) ++impact;
+      if (t >= 3001 && t < 3003) ++impact;  // the impact's first two ticks in the state
     }
     v.advance();
   }

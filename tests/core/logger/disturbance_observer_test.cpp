@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/logger/observed_rates.hpp"
 #include "core/logger/step_deviation.hpp"
 #include "tests/core/logger/model_trajectory.hpp"
 
@@ -180,10 +181,12 @@ TEST(StepDeviation, YawDeviationWrapsAcrossPi) {
 }
 
 // The observer evaluates the model once on the tick after a re-anchor (the shadow then sits at
-// s(t-1), where d^ needs the derivative anyway) and skips the one-step e[] diagnostic. Its output
-// must be bit-identical to the plain definition: d^ from step_deviation with the derivative at
-// s(t-1), the shadow advanced with its own derivative evaluation, every tick. Noisy states (the
-// shadow drifts away from s(t-1)) with holds and State-record anchors at irregular ticks.
+// the observed s(t-1), where d^ needs the derivative anyway) and skips the one-step e[] diagnostic.
+// Its output must be bit-identical to the plain definition: the model derivative at the observed
+// s(t-1) (model-aided rates, observed_rates.hpp) for d^ (finite differences of the raw states) and
+// for the rate filter, the shadow advanced with its own derivative evaluation every tick, anchored
+// at and compared with the observed state. Noisy states (the shadow drifts away from s(t-1)) with
+// holds and State-record anchors at irregular ticks.
 TEST(DisturbanceObserver, SharedModelEvaluationIsBitIdenticalToTheDefinition) {
   const LoggerModel m = rvp::test::synthetic_quad_model();
   DisturbanceObserver obs(m, 400);
@@ -191,8 +194,9 @@ TEST(DisturbanceObserver, SharedModelEvaluationIsBitIdenticalToTheDefinition) {
   v.set_disturbance(0.5f, -0.3f, 0.2f, 1.0f, -2.0f, 0.5f);
   model::CommandLag lag = model::quad_command_lag(m.quad, v.dt_s());
   ShadowPrediction shadow(model::ModelVehicle::kQuad);
+  ObservedRates observed(v.dt_s());
   HeldDisturbance held{};
-  VehicleState prev{};
+  VehicleState prev{}, prev_obs{};
   ActuatorCommand prev_u{};
   float sum[6] = {};
   uint32_t n = 0;
@@ -205,22 +209,23 @@ TEST(DisturbanceObserver, SharedModelEvaluationIsBitIdenticalToTheDefinition) {
       s.euler_rad[i] += 0.001f * std::sin(0.53f * static_cast<float>(t * (i + 1)));
     }
     const DisturbanceEstimate est = obs.update(s, v.command());
+    VehicleState o = t == 0 ? observed.observe(s, nullptr, held) : s;
     if (t > 0) {
       const ActuatorCommand z = lag.push(prev_u);
-      const StepDeviation dev =
-          step_deviation(model::ModelVehicle::kQuad, prev, model::quad_derivative(m.quad, prev, z), s, held,
-                         v.dt_s(), 400.0f);
+      const VehicleState deriv_prev = model::quad_derivative(m.quad, prev_obs, z);
+      const StepDeviation dev = step_deviation(model::ModelVehicle::kQuad, prev, deriv_prev, s, held, v.dt_s(), 400.0f);
+      o = observed.observe(s, deriv_prev.rates_body_radps, held);
       for (int i = 0; i < 3; ++i) {
         sum[i] += dev.d.lin_accel_ned_mps2[i];
         sum[3 + i] += dev.d.ang_accel_body_radps2[i];
       }
       n += 1u;
       const float inv_n = 1.0f / static_cast<float>(n);
-      if (!shadow.anchored()) shadow.anchor(prev);
+      if (!shadow.anchored()) shadow.anchor(prev_obs);
       fresh_ticks += shadow.fresh() ? 1 : 0;
       shadow.advance(model::quad_derivative(m.quad, shadow.state(), z), held, v.dt_s());
       float e[kStepStateCount];
-      shadow.deviation(s, e);
+      shadow.deviation(o, e);
       ASSERT_TRUE(est.valid);
       for (int i = 0; i < 3; ++i) {
         ASSERT_EQ(est.lin_accel_ned_mps2[i], sum[i] * inv_n) << t;
@@ -235,13 +240,14 @@ TEST(DisturbanceObserver, SharedModelEvaluationIsBitIdenticalToTheDefinition) {
         }
         for (float& x : sum) x = 0.0f;
         n = 0u;
-        shadow.anchor(s);
+        shadow.anchor(o);
       } else if (t % 50 == 0) {  // a State record: re-anchor only
         obs.anchor();
-        shadow.anchor(s);
+        shadow.anchor(o);
       }
     }
     prev = s;
+    prev_obs = o;
     prev_u = v.command();
     v.advance();
   }
