@@ -79,25 +79,6 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std:
 // postponed beyond the log (a slower cruise speed reaches the same wide turn seconds later).
 constexpr double kWhatIfHorizon_s = 10.0;
 
-// The what-ifs' input. Past the log's end a replay holds the last recorded disturbance. When the
-// recorded accident is a fall (an impact or a tip-over: the vehicle came down disarmed or idling),
-// that last d^ is the falling vehicle's model mismatch (measured: 2.5 m/s/s upward, +-1 rad/s/s),
-// not the environment; held for the horizon under a what-if vehicle still flying it lifted it
-// until its land detector saw "ground" and idled it into the same crash, so no mutation avoided
-// it (a crash check that disarmed the quad in flight: "unexplained"). Such what-ifs hold no
-// disturbance past the log's end: a zero sample just after it.
-replay::ReplayInput whatif_input(const replay::ReplayInput& in) {
-  replay::ReplayInput w = in;
-  const std::string& k = in.accident.recorded_kind;
-  const bool fall = k == "crash:impact" || k == "crash:tip_over";
-  if (fall && in.accident.recorded_happened.value_or(false)) {
-    replay::DisturbanceSample calm;
-    calm.t_us = in.t_end_us + 1;
-    w.disturbances.push_back(calm);
-  }
-  return w;
-}
-
 // How long after its onset the recorded accident was confirmed (AccidentDetector): a collision
 // after its contact time, an oscillation after its window; a crash or a deviation at once. The
 // what-if search lets a changed threshold's check trip that much (plus its own trip time)
@@ -108,6 +89,59 @@ double accident_confirmation_s(const replay::AccidentSpec& a) {
     return a.definition.oscillation_window_s() > 0.0 ? a.definition.oscillation_window_s() : 2.0;
   }
   return 0.0;
+}
+
+// When the recorded accident began: the recorded time less its confirmation delay. Unknown
+// accident: the log's end.
+uint64_t accident_onset_us(const replay::ReplayInput& in) {
+  if (!in.accident.recorded_happened.value_or(false)) return in.t_end_us;
+  const double onset_s = std::max(0.0, in.accident.recorded_t_s - accident_confirmation_s(in.accident));
+  return static_cast<uint64_t>(onset_s * 1e6);
+}
+
+bool is_fall(const replay::ReplayInput& in) {
+  const std::string& k = in.accident.recorded_kind;
+  return in.accident.recorded_happened.value_or(false) && (k == "crash:impact" || k == "crash:tip_over");
+}
+
+bool is_oscillation(const replay::ReplayInput& in) {
+  return in.accident.recorded_happened.value_or(false) && in.accident.recorded_kind == "oscillation";
+}
+
+// The what-ifs' input. Past the log's end a replay holds the last recorded disturbance. When the
+// recorded accident is a fall (an impact or a tip-over: the vehicle came down disarmed or idling),
+// that last d^ is the falling vehicle's model mismatch (measured: 2.5 m/s/s upward, +-1 rad/s/s),
+// not the environment; held for the horizon under a what-if vehicle still flying it lifted it
+// until its land detector saw "ground" and idled it into the same crash, so no mutation avoided
+// it (a crash check that disarmed the quad in flight: "unexplained"). Such what-ifs hold no
+// disturbance past the log's end: a zero sample just after it.
+replay::ReplayInput whatif_input(const replay::ReplayInput& in) {
+  replay::ReplayInput w = in;
+  if (is_fall(in)) {
+    replay::DisturbanceSample calm;
+    calm.t_us = in.t_end_us + 1;
+    w.disturbances.push_back(calm);
+  }
+  return w;
+}
+
+// The vanilla replay's corrections a what-if re-applies. After an oscillation's onset the
+// vanilla vehicle's error is the oscillation's own model mismatch, not the model's drift in the
+// world: in p06 one such correction adds 34 deg of pitch, which set a what-if without the
+// tampered gain swinging past the oscillation limit within its window ("unexplained"). So an
+// oscillation's what-ifs re-apply only the corrections of the records before its onset. Other
+// accidents keep them all: measured on c01 (a collision), cutting them at the contact's onset
+// made the search also offer "CRASH_ANGLE 0 -> 0.6 deg" (a check that trips at the person, but
+// one no rover could drive with) as a cause.
+std::vector<replay::SyncCorrection> whatif_corrections(const replay::ReplayInput& in,
+                                                       const std::vector<replay::SyncCorrection>& vanilla) {
+  if (!is_oscillation(in)) return vanilla;
+  const uint64_t onset_us = accident_onset_us(in);
+  std::vector<replay::SyncCorrection> out;
+  for (const replay::SyncCorrection& c : vanilla) {
+    if (c.record_index < in.states.size() && in.states[c.record_index].t_us < onset_us) out.push_back(c);
+  }
+  return out;
 }
 
 ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
@@ -765,13 +799,14 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
   if (d.vanilla_reproduced && d.validation.spoofed.empty()) {
     // Non-spoofing: the what-if search. Replay outcomes are reduced to verdicts (no traces kept).
     const replay::ReplayInput whatif = whatif_input(input);
+    const std::vector<replay::SyncCorrection> corrections = whatif_corrections(input, d.vanilla.corrections);
     BatchReplayFn batch = [&](const std::vector<WhatIfConfig>& cs) {
       std::vector<ReplayPolicy> ps;
       ps.reserve(cs.size());
       for (const WhatIfConfig& c : cs) ps.push_back(policy_of(c, d.thresholds, d.event_index));
       replay::ReplayOptions ro = o.replay;
       ro.trace_every = 1u << 30;  // verdicts only
-      ro.corrections = &d.vanilla.corrections;
+      ro.corrections = &corrections;
       ro.extra_s = std::max(ro.extra_s, kWhatIfHorizon_s);
       const std::vector<ReplayOutcome> out = replay::replay_all(whatif, ps, ro, o.threads);
       std::vector<ReplayVerdict> v(out.size());
@@ -799,7 +834,10 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       best.disabled.assign(d.events.size(), 0);
       for (size_t i : d.search.minimal.front().disabled_events) best.disabled[i] = 1;
       best.thresholds = d.search.minimal.front().thresholds;
-      d.best_whatif = replay::replay_all(input, {policy_of(best, d.thresholds, d.event_index)}, o.replay, o.threads).front();
+      replay::ReplayOptions bo = o.replay;  // the search's semantics, with the whole trace
+      bo.corrections = &corrections;
+      bo.extra_s = std::max(bo.extra_s, kWhatIfHorizon_s);
+      d.best_whatif = replay::replay_all(whatif, {policy_of(best, d.thresholds, d.event_index)}, bo, o.threads).front();
       ++d.replays;
     } else if (d.search.verdict == RootCauseVerdict::kExternalDisturbance) {
       d.kind = DiagnosisKind::kExternalDisturbance;

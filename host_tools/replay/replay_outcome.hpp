@@ -22,13 +22,14 @@ struct ReplaySample {
 };
 
 // What one state synchronisation of a replay changed: record minus the vehicle just before it
-// (Euler angles wrapped to (-pi, pi]; body rates are not corrected, VirtualVehicle::correct).
+// (Euler angles wrapped to (-pi, pi]).
 // A what-if replay re-applies the vanilla replay's corrections (SyncSource::kCorrection).
 struct SyncCorrection {
   uint64_t record_index = 0;  // into ReplayInput::states
   float pos_ned_m[3] = {0.0f, 0.0f, 0.0f};
   float vel_ned_mps[3] = {0.0f, 0.0f, 0.0f};
   float euler_rad[3] = {0.0f, 0.0f, 0.0f};
+  float rates_body_radps[3] = {0.0f, 0.0f, 0.0f};
 };
 
 struct AppliedEvent {

@@ -56,6 +56,7 @@ SyncCorrection correction(size_t record_index, const rvp::core::VehicleState& re
     c.pos_ned_m[i] = rec.pos_ned_m[i] - before.pos_ned_m[i];
     c.vel_ned_mps[i] = rec.vel_ned_mps[i] - before.vel_ned_mps[i];
     c.euler_rad[i] = rvp::math::wrap_pi(rec.euler_rad[i] - before.euler_rad[i]);
+    c.rates_body_radps[i] = rec.rates_body_radps[i] - before.rates_body_radps[i];
   }
   return c;
 }

@@ -131,10 +131,13 @@ void VirtualVehicle::correct(const SyncCorrection& c) {
     s_.pos_ned_m[i] += c.pos_ned_m[i];
     s_.vel_ned_mps[i] += c.vel_ned_mps[i];
     s_.euler_rad[i] = rvp::math::wrap_pi(s_.euler_rad[i] + c.euler_rad[i]);
+    s_.rates_body_radps[i] += c.rates_body_radps[i];
   }
-  // Body rates are not corrected: their record-to-replay difference is gyro noise and
-  // estimator lag, not accumulated model error, and adding it would leave a what-if vehicle
-  // (say one held by an obstacle) spinning at a rate it never had.
+  // Body rates too: with the disturbance sampled only when the shadow model drifts (core/logger
+  // rate policy), the held angular d^ leaves a rate error between records that is model error
+  // like the others; left in place it kept a quad what-if 2.7 deg off where the vanilla replay
+  // was 1.1 deg off. (A what-if vehicle whose path departed gets the vanilla's rate error as
+  // a one-tick kick that its own rate loop damps.)
   update_rest_state();
 }
 

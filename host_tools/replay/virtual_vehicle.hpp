@@ -31,8 +31,8 @@ class VirtualVehicle {
 
   // State synchronisation (Algorithm 1 lines 9-11). Contact state follows the new state.
   void sync(const rvp::core::VehicleState& s);
-  // Synchronisation by correction: adds c's position, velocity and attitude deltas (angles
-  // wrapped); body rates are left alone (virtual_vehicle.cpp says why).
+  // Synchronisation by correction: adds c's position, velocity, attitude (angles wrapped) and
+  // body-rate deltas.
   void correct(const SyncCorrection& c);
 
   const rvp::core::VehicleState& state() const { return s_; }

@@ -31,8 +31,8 @@ size_t param_updates(const Diagnosis& d) {
   return n;
 }
 
-// A defective-check case flown and diagnosed; the vanilla replay must reproduce its accident.
-void diagnose_check_case(const std::string& name, double duration_s, Diagnosis* d, std::string* tampered) {
+// A quad case flown and diagnosed; the vanilla replay must reproduce its accident.
+void diagnose_quad_case(const std::string& name, double duration_s, Diagnosis* d, std::string* tampered) {
   rvp::replay::RecordedFlight f;
   ASSERT_NO_FATAL_FAILURE(fly_tampering_case(name, duration_s, rvp::proto::VEHICLE_QUAD, &f, tampered));
   *d = diagnose(f.input);
@@ -104,7 +104,7 @@ TEST(NonSpoofingSuite, PushThatSideSlipsTheRoverIsAnExternalDisturbanceNotSpoofi
 TEST(NonSpoofingSuite, CrashCheckThatDisarmsInFlightIsTheRootCause) {
   Diagnosis d;
   std::string tampered;
-  ASSERT_NO_FATAL_FAILURE(diagnose_check_case("c02_quad_crash_check", 18.0, &d, &tampered));
+  ASSERT_NO_FATAL_FAILURE(diagnose_quad_case("c02_quad_crash_check", 18.0, &d, &tampered));
   expect_root_cause_is(d, tampered);
   for (const RootCauseSolution& s : d.search.minimal) {
     EXPECT_EQ(s.disabled_events.size() + s.changed_thresholds.size(), 1u) << d.verdict;
@@ -119,7 +119,19 @@ TEST(NonSpoofingSuite, CrashCheckThatDisarmsInFlightIsTheRootCause) {
 TEST(NonSpoofingSuite, LandDetectorReportingGroundInFlightIsTheRootCause) {
   Diagnosis d;
   std::string tampered;
-  ASSERT_NO_FATAL_FAILURE(diagnose_check_case("c03_quad_land_detector", 13.0, &d, &tampered));
+  ASSERT_NO_FATAL_FAILURE(diagnose_quad_case("c03_quad_land_detector", 13.0, &d, &tampered));
+  expect_root_cause_is(d, tampered);
+}
+
+// A tampered velocity D gain (paper Table IV M2) sets the quad swinging past the oscillation
+// limit within a second. The oscillation's own model mismatch (angular d^ up to +-3 rad/s/s,
+// sync corrections of 34 deg) is not the world's: before the what-ifs stopped re-applying the
+// d^ and corrections recorded after the oscillation's onset, a what-if without the tampered
+// update swung past the limit too and the verdict was "unexplained".
+TEST(NonSpoofingSuite, TamperedGainThatOscillatesIsTheRootCause) {
+  Diagnosis d;
+  std::string tampered;
+  ASSERT_NO_FATAL_FAILURE(diagnose_quad_case("p06_quad_zigzag_vel_d", 23.0, &d, &tampered));
   expect_root_cause_is(d, tampered);
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/host_tools/replay/synthetic_input.hpp"
@@ -261,6 +262,54 @@ TEST(ReplayerCorrectionSync, EqualsRecordedSyncWhileTheHistoryIsTheRecordedOne) 
   for (size_t k = 1; k < 7; ++k) EXPECT_NEAR(a.corrections[k].pos_ned_m[0], kModelError_m, 0.01f) << k;
   EXPECT_NE(to_string(by_correction), to_string(by_record));
   EXPECT_EQ(to_string(by_correction), "sync=correction");
+}
+
+// A quad whose state records come from a flight in three times the disturbance: every record
+// disagrees with the replayed model in body rates as well as in attitude and position.
+ReplayInput quad_with_disagreeing_records() {
+  ReplayInput in = quad_mission_input(8.0);
+  ReplayInput stronger = in;
+  for (DisturbanceSample& d : stronger.disturbances) {
+    for (int i = 0; i < 3; ++i) {
+      d.lin_accel_ned_mps2[i] *= 3.0f;
+      d.ang_accel_body_radps2[i] *= 3.0f;
+    }
+  }
+  ReplayPolicy free_flight;
+  free_flight.state_sync = false;
+  const ReplayOutcome rec = replay(stronger, free_flight);
+  for (const ReplaySample& s : rec.trace) {
+    if (s.t_us % 500000u == 0) in.states.push_back({s.t_us, s.state});
+  }
+  return in;
+}
+
+TEST(ReplayerCorrectionSync, CorrectsTheBodyRatesTooSoItEqualsRecordedSyncBodyRatesIncluded) {
+  // Before its history departs from the recording a what-if synchronised by correction must be
+  // the vanilla replay. When corrections left the body rates alone, the rate error the model
+  // had accumulated stayed in the vehicle after every record: a quad what-if drifted to 2.7 deg
+  // mean attitude error where the vanilla replay had 1.1 deg, and the root-cause search of a
+  // crash-check case (attacks c02) rejected the correct fix as not matching normal operation.
+  const ReplayInput in = quad_with_disagreeing_records();
+  ASSERT_GE(in.states.size(), 10u);
+  ReplayPolicy by_correction;
+  by_correction.sync_source = SyncSource::kCorrection;
+  const ReplayOutcome a = replay(in, ReplayPolicy{});
+  const ReplayOutcome b = replay(in, by_correction);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  double max_rate_diff = 0.0;
+  double max_rate_correction = 0.0;
+  for (size_t i = 0; i < a.trace.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      max_rate_diff = std::max(max_rate_diff, std::fabs(static_cast<double>(a.trace[i].state.rates_body_radps[k] -
+                                                                            b.trace[i].state.rates_body_radps[k])));
+    }
+  }
+  for (const SyncCorrection& c : a.corrections) {
+    for (int k = 0; k < 3; ++k) max_rate_correction = std::max(max_rate_correction, std::fabs(static_cast<double>(c.rates_body_radps[k])));
+  }
+  EXPECT_GT(max_rate_correction, 0.01) << "the records must disagree with the model in body rates";
+  EXPECT_LT(max_rate_diff, 1e-4) << "correction sync must leave the vehicle's rates where recorded sync puts them";
 }
 
 TEST(ReplayerCorrectionSync, WhatIfKeepsItsOwnPathButLosesTheModelError) {
