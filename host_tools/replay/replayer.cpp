@@ -132,6 +132,7 @@ class ReplayRun {
   rvp::core::SensorFrame sensors(uint64_t tick, uint64_t t_us);
   const DisturbanceSample& disturbance(uint64_t t_us);
   bool recorded_resting(uint64_t t_us) const;
+  bool recorded_armed_at(uint64_t t_us) const;  // the last recorded arm/disarm up to t_us
   static constexpr uint64_t kRestRecordAge_us = 1000000;  // two records at the default 2 Hz
   static constexpr float kRestHeight_m = 0.3f;   // estimate noise + gear compression
   static constexpr float kRestSpeed_mps = 0.3f;
@@ -246,8 +247,30 @@ bool ReplayRun::apply_correction(size_t record_index) {
   const std::vector<SyncCorrection>& c = *o_.corrections;
   while (next_correction_ < c.size() && c[next_correction_].record_index < record_index) ++next_correction_;
   if (next_correction_ >= c.size() || c[next_correction_].record_index != record_index) return false;
-  vehicle_.correct(c[next_correction_++]);
+  const SyncCorrection& k = c[next_correction_++];
+  // A correction is the model's error of a vehicle in the recording's arming state. Once the
+  // recorded vehicle was disarmed (a crash check, a landing) its corrections are a falling or
+  // landed vehicle's; a what-if still armed takes none of them. Measured (attacks c02, seed 23):
+  // the vanilla replay's check disarmed 0.15 s after the recording's, so one correction added
+  // 4.6 m/s of sink and dragged the what-if without the defective update into the same crash.
+  if (ap_->armed() && !recorded_armed_at(in_.states[record_index].t_us)) return false;
+  vehicle_.correct(k);
   return true;
+}
+
+bool ReplayRun::recorded_armed_at(uint64_t t_us) const {
+  bool armed = false;
+  uint64_t last_us = 0;
+  auto scan = [&](const std::vector<ReplayEvent>& events) {
+    for (const ReplayEvent& e : events) {
+      if (e.kind != ReplayEventKind::kArm || e.t_us > t_us || e.t_us < last_us) continue;
+      last_us = e.t_us;
+      armed = e.value > 0.5f;  // 1 arm, 0 disarm
+    }
+  };
+  scan(in_.events);
+  scan(in_.autopilot_events);
+  return armed;
 }
 
 bool ReplayRun::recorded_resting(uint64_t t_us) const {

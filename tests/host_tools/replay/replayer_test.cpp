@@ -312,6 +312,31 @@ TEST(ReplayerCorrectionSync, CorrectsTheBodyRatesTooSoItEqualsRecordedSyncBodyRa
   EXPECT_LT(max_rate_diff, 1e-4) << "correction sync must leave the vehicle's rates where recorded sync puts them";
 }
 
+TEST(ReplayerCorrectionSync, AnArmedWhatIfTakesNoCorrectionOfARecordingDisarmedByItsAutopilot) {
+  // The recording's crash check disarms the quad at 5 s and its records then sink at 2 m/s; the replay's
+  // own autopilot keeps flying (autopilot events are not replayed). The vanilla corrections
+  // after the disarm are a falling vehicle's: a what-if still armed must not sink with them.
+  ReplayInput in = quad_with_disagreeing_records();
+  constexpr uint64_t kDisarm_us = 5000000;
+  in.autopilot_events.push_back(ReplayEvent::arm(kDisarm_us, false));
+  for (StateSample& r : in.states) {
+    if (r.t_us < kDisarm_us) continue;
+    const float fall_s = static_cast<float>(r.t_us - kDisarm_us) * 1e-6f + 0.5f;
+    r.state.vel_ned_mps[2] += 2.0f;
+    r.state.pos_ned_m[2] += 2.0f * fall_s;
+  }
+  ReplayPolicy by_correction;
+  by_correction.sync_source = SyncSource::kCorrection;
+  const ReplayOutcome vanilla = replay(in, ReplayPolicy{});
+  const ReplayOutcome whatif = replay(in, by_correction);
+  const uint64_t t = 6000000;
+  ASSERT_TRUE(at(whatif, t).armed);
+  EXPECT_GT(at(vanilla, t).state.vel_ned_mps[2], 1.5f) << "recorded sync follows the recorded sink";
+  EXPECT_LT(std::fabs(at(whatif, t).state.vel_ned_mps[2]), 0.5f) << "the armed what-if must hold its altitude";
+  // Before the disarm the what-if is still the vanilla replay.
+  EXPECT_NEAR(at(whatif, 4900000).state.pos_ned_m[2], at(vanilla, 4900000).state.pos_ned_m[2], 1e-3f);
+}
+
 TEST(ReplayerCorrectionSync, WhatIfKeepsItsOwnPathButLosesTheModelError) {
   const ReplayInput in = pushed_rover_with_records();
   ReplayPolicy calm;
