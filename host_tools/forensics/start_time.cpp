@@ -105,12 +105,15 @@ StartTimeAnalysis detect_start_time(const std::vector<double>& t_s, const std::v
   a.start_s = t_s[idx[best]];
   a.peak = mag[best];
   // A step (short spoofing) gives a doublet: an opposite lobe of similar size within about one
-  // window. Its onset is the zero crossing between the lobes, not the first lobe.
+  // window. Its onset is the zero crossing between the lobes, not the first lobe. That lobe must
+  // be significant itself: after a ramp's kink, ė can bend back by half the kink (s11, compass
+  // ramp on the zig-zag rover, field east at 0.6 s: an opposite lobe 0.50 of the first, below
+  // the threshold; the vehicle's turning or noise, not a step).
   const double sign = surge[idx[best]] > 0.0 ? 1.0 : -1.0;
   size_t k = best;
   while (k + 1 < idx.size() && idx[k + 1] <= idx[best] + 2 * w) {
     ++k;
-    if (-sign * surge[idx[k]] > 0.5 * a.peak) {
+    if (-sign * surge[idx[k]] > std::max(0.5 * a.peak, a.threshold)) {
       size_t z = best;
       while (z < k && sign * surge[idx[z + 1]] > 0.0) ++z;
       a.start_s = t_s[idx[z]];

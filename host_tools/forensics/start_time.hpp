@@ -14,7 +14,9 @@
 // excursion above the threshold; none when that excursion runs into the guard/edge (cut off, it
 // cannot be placed). For a ramp (gradual spoofing) that peak sits at t0. A step
 // (short spoofing) makes a doublet (+ then - lobe, ė being an impulse): when an opposite lobe of at
-// least half the size follows within two windows, the onset is the zero crossing between them.
+// least half the size, itself above the threshold, follows within two windows, the onset is the
+// zero crossing between them (a step's lobes are equally large; an insignificant one after a ramp
+// is no step, and the onset stays at the ramp's kink).
 // The window trades resolution for noise: the peak of a kink is c / window high while smoothed
 // noise falls faster, and symmetric smoothing keeps the peak at t0.
 //

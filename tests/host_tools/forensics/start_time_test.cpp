@@ -74,6 +74,24 @@ TEST(StartTime, AccidentSpikeInsideGuardIsIgnored) {
   EXPECT_NEAR(*a.start_s, t0, 3.0 / kFs);
 }
 
+// A ramp whose slope later changes back a little (a gradual spoof the vehicle reacts to) makes an
+// opposite lobe of ë within two windows. Above half the first lobe but not itself significant, it
+// is no step's second lobe (a step's lobes are equally large): the onset stays at the kink.
+TEST(StartTime, InsignificantOppositeLobeAfterARampIsNoStep) {
+  const double t0 = 15.0, t1 = 16.0;
+  const Curve c = make_curve(30.0, 8, 0.15, [&](double t) {
+    return (t > t0 ? 0.3 * (t - t0) : 0.0) - (t > t1 ? 0.1 * (t - t1) : 0.0);
+  });
+  StartTimeOptions o;  // as the diagnosis runs it: no threshold relative to the largest peak
+  o.smooth_s = 0.6;
+  o.rel_peak = 0.0;
+  o.k_sigma = 6.0;
+  const StartTimeAnalysis a = detect_start_time(c.t, c.e, 28.0, o);
+  ASSERT_TRUE(a.start_s.has_value());
+  EXPECT_FALSE(a.step);
+  EXPECT_NEAR(*a.start_s, t0, 3.0 / kFs);
+}
+
 // A step whose second lobe falls beyond the analysed span (an onset just before the smoothing
 // edge at the accident) is cut off: no start from this window; the same step with room after it
 // is placed at its onset.
