@@ -41,6 +41,7 @@
   X(ATC_RATE_FF_ENAB, "", 1.0f, 0.0f, 0.0f, 1.0f, C)                           \
   X(ATC_INPUT_TC, "s", 0.15f, 0.0f, 0.0f, 1.0f, C)                             \
   X(ATC_SLEW_YAW, "cdeg/s", 6000.0f, 0.0f, 500.0f, 18000.0f, C)                \
+  X(ATC_ANG_LIM_TC, "s", 1.0f, 0.0f, 0.5f, 10.0f, C)                           \
   /* copter position controller (AC_PosControl) */                             \
   X(PSC_POSXY_P, "", 1.0f, 0.0f, 0.0f, 20.0f, C)                               \
   X(PSC_VELXY_P, "", 2.0f, 0.0f, 0.0f, 50.0f, C)                               \

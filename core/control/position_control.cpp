@@ -9,6 +9,10 @@ namespace {
 
 constexpr float kGravity_cmss = cm::kGravity_mps2 * 100.0f;
 constexpr float kAccelZ_cmss = 250.0f;  // AC_PosControl's default vertical acceleration limit
+// AC_AttitudeControl_Multi: the altitude-hold lean limit keeps 20 % of full thrust for climbing,
+// and never drops below 10 deg so that the vehicle can still be steered.
+constexpr float kLeanLimitThrottleMax = 0.8f;
+constexpr float kLeanLimitMin_rad = 10.0f * cm::kDegToRad;
 
 }  // namespace
 
@@ -62,6 +66,11 @@ void PositionControl::load_params(const ParamTable& t) noexcept {
   speed_up_cms_ = t.get(P::WPNAV_SPEED_UP);
   speed_dn_cms_ = t.get(P::WPNAV_SPEED_DN);
   angle_max_rad_ = t.get(P::ANGLE_MAX) * 0.01f * cm::kDegToRad;
+  lean_lim_tc_s_ = t.get(P::ATC_ANG_LIM_TC);
+}
+
+float PositionControl::lean_limit_rad() const noexcept {
+  return cm::fmin(angle_max_rad_, cm::fmax(althold_lean_max_rad_, kLeanLimitMin_rad));
 }
 
 void PositionControl::reset(float i_z_throttle) noexcept {
@@ -70,6 +79,7 @@ void PositionControl::reset(float i_z_throttle) noexcept {
   accz_pid_.reset();
   accz_pid_.set_i(i_z_throttle * 1000.0f);
   accz_meas_lpf_.clear();
+  althold_lean_max_rad_ = 0.5f * cm::kPi;
 }
 
 void PositionControl::relax(float dt_s) noexcept {
@@ -97,7 +107,8 @@ PositionOutput PositionControl::update(const float pos_t[3], const float vel_ff[
              accel_ff[k] * 100.0f;
     out.vel_target_ned_mps[k] = vt[k] * 0.01f;
   }
-  const float acc_max = kGravity_cmss * cm::sin(angle_max_rad_) / cm::cos(angle_max_rad_);
+  const float lean_max = lean_limit_rad();
+  const float acc_max = kGravity_cmss * cm::sin(lean_max) / cm::cos(lean_max);
   const float alen = cm::sqrt(acc[0] * acc[0] + acc[1] * acc[1]);
   last_lean_limited_ = alen > acc_max;
   if (last_lean_limited_) {
@@ -112,9 +123,9 @@ PositionOutput PositionControl::update(const float pos_t[3], const float vel_ff[
   out.pitch_rad = cm::atan(-fwd / kGravity_cmss);
   out.roll_rad = cm::atan(right * cm::cos(out.pitch_rad) / kGravity_cmss);
   const float lean = cm::sqrt(out.roll_rad * out.roll_rad + out.pitch_rad * out.pitch_rad);
-  if (lean > angle_max_rad_) {
-    out.roll_rad *= angle_max_rad_ / lean;
-    out.pitch_rad *= angle_max_rad_ / lean;
+  if (lean > lean_max) {
+    out.roll_rad *= lean_max / lean;
+    out.pitch_rad *= lean_max / lean;
   }
   // ---- vertical: altitude -> climb rate -> acceleration -> throttle ---------------------------
   const float err_up = (s.pos_ned_m[2] - pos_t[2]) * 100.0f;
@@ -126,8 +137,11 @@ PositionOutput PositionControl::update(const float pos_t[3], const float vel_ff[
   const float acc_up_meas = -est.accel_ned_mps2()[2] * 100.0f;
   const float thr_pid = accz_pid_.update(acc_up_t, acc_up_meas, dt_s, limits.throttle_upper,
                                          limits.throttle_lower);
+  const float throttle_in = thr_pid * 0.001f + hover;  // before the angle boost, as ArduCopter
+  const float lim_target = cm::acos(cm::constrain(throttle_in / kLeanLimitThrottleMax, 0.0f, 1.0f));
+  althold_lean_max_rad_ += (dt_s / (dt_s + lean_lim_tc_s_)) * (lim_target - althold_lean_max_rad_);
   const float cos_tilt = cm::fmax(est.dcm()[2][2], 0.5f);
-  out.throttle = cm::constrain((thr_pid * 0.001f + hover) / cos_tilt, 0.0f, 1.0f);
+  out.throttle = cm::constrain(throttle_in / cos_tilt, 0.0f, 1.0f);
   out.vel_target_ned_mps[2] = -vel_up_t * 0.01f;
   out.accel_target_ned_mps2[0] = acc[0] * 0.01f;
   out.accel_target_ned_mps2[1] = acc[1] * 0.01f;

@@ -1,7 +1,10 @@
 // PositionControl: copter horizontal and vertical position controllers (after AC_PosControl;
 // own code). Horizontal: position error -> square-root controller (PSC_POSXY_P, WPNAV_ACCEL) ->
 // velocity target (+ feed-forward) -> velocity PID (PSC_VELXY_P/I/D, IMAX, FILT, D_FILT) ->
-// acceleration target (+ feed-forward) -> lean angles (limited to ANGLE_MAX, heading frame).
+// acceleration target (+ feed-forward) -> lean angles (heading frame), limited to ANGLE_MAX and
+// to the altitude-hold lean limit acos(throttle / 0.8) of the throttle filtered with
+// ATC_ANG_LIM_TC (as AC_AttitudeControl_Multi: when holding altitude needs most of the thrust, the
+// lean that would cost it is given up first; never below 10 deg).
 // Vertical: PSC_POSZ_P -> climb-rate target (WPNAV_SPEED_UP/DN) -> PSC_VELZ_P -> accel target ->
 // PSC_ACCZ PID on measured earth-frame accel -> throttle (0.001 * output + hover) with angle
 // boost. Units inside follow ArduPilot (cm, cm/s, cm/s/s) where the gains expect them.
@@ -38,6 +41,8 @@ class PositionControl {
                         const MixerLimits& limits, float hover_throttle, float dt_s) noexcept;
 
   float max_lean_rad() const noexcept { return angle_max_rad_; }
+  // The lean limit in force on the next update: min(ANGLE_MAX, altitude-hold limit).
+  float lean_limit_rad() const noexcept;
 
  private:
   Pid vel_pid_[2];
@@ -47,6 +52,8 @@ class PositionControl {
   float accel_xy_cmss_ = 100.0f, accel_z_cmss_ = 250.0f;
   float speed_up_cms_ = 250.0f, speed_dn_cms_ = 150.0f;
   float angle_max_rad_ = 0.5236f;
+  float lean_lim_tc_s_ = 1.0f;
+  float althold_lean_max_rad_ = 1.5708f;  // filtered; starts unlimited (reset)
   bool last_lean_limited_ = false;
 };
 

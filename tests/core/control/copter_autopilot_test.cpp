@@ -234,5 +234,41 @@ TEST(CopterAutopilot, GuidedFliesToCommandedPoint) {
   EXPECT_NEAR(s.plant.pos[2], -6.0, 1.0);
 }
 
+// ArduCopter's altitude-hold lean limit: an overloaded vehicle (hover at 0.75 of full thrust)
+// leans at most acos(0.75 / 0.8) ~ 20 deg, so in a wind that needs ~25 deg it holds its altitude
+// and is blown downwind; the same wind is held against by a vehicle with thrust to spare.
+TEST(CopterAutopilot, OverloadedVehicleGivesUpLeanToHoldAltitude) {
+  struct Outcome {
+    double drift_n_m, alt_err_m, max_tilt_deg;
+  };
+  auto hold_in_wind = [](double hover) {
+    Sim s(13);
+    s.plant.hover = hover;
+    s.run(1.0);
+    EXPECT_EQ(s.ap.set_mode(CopterMode::kGuided, s.t_us), Status::kOk);
+    EXPECT_EQ(s.ap.arm(s.t_us), Status::kOk);
+    const float target[3] = {0.0f, 0.0f, -10.0f};
+    EXPECT_EQ(s.ap.set_guided_target(target, s.t_us), Status::kOk);
+    s.run(20.0);
+    s.plant.wind[0] = -28.0;  // from the north: 7 N of drag, 4.7 m/s/s to hold, ~25.5 deg
+    s.run(8.0);
+    s.max_tilt = 0.0;
+    const double n0 = s.plant.pos[0];
+    double alt_err = 0.0;
+    for (int i = 0; i < 40; ++i) {
+      s.run(0.25);
+      alt_err = std::fmax(alt_err, std::fabs(-s.plant.pos[2] - 10.0));
+    }
+    return Outcome{n0 - s.plant.pos[0], alt_err, s.max_tilt * 180.0 / M_PI};
+  };
+  const Outcome spare = hold_in_wind(0.45);
+  const Outcome overloaded = hold_in_wind(0.75);
+  EXPECT_LT(std::fabs(spare.drift_n_m), 1.0);
+  EXPECT_GT(spare.max_tilt_deg, 24.0);
+  EXPECT_LT(overloaded.max_tilt_deg, 23.0);
+  EXPECT_GT(overloaded.drift_n_m, 5.0);  // blown south while the limit holds
+  EXPECT_LT(overloaded.alt_err_m, 1.0);
+}
+
 }  // namespace
 }  // namespace rvp::core
