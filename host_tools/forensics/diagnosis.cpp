@@ -99,25 +99,22 @@ uint64_t accident_onset_us(const replay::ReplayInput& in) {
   return static_cast<uint64_t>(onset_s * 1e6);
 }
 
-bool is_fall(const replay::ReplayInput& in) {
-  const std::string& k = in.accident.recorded_kind;
-  return in.accident.recorded_happened.value_or(false) && (k == "crash:impact" || k == "crash:tip_over");
-}
-
 bool is_oscillation(const replay::ReplayInput& in) {
   return in.accident.recorded_happened.value_or(false) && in.accident.recorded_kind == "oscillation";
 }
 
 // The what-ifs' input. Past the log's end a replay holds the last recorded disturbance. When the
-// recorded accident is a fall (an impact or a tip-over: the vehicle came down disarmed or idling),
-// that last d^ is the falling vehicle's model mismatch (measured: 2.5 m/s/s upward, +-1 rad/s/s),
-// not the environment; held for the horizon under a what-if vehicle still flying it lifted it
-// until its land detector saw "ground" and idled it into the same crash, so no mutation avoided
-// it (a crash check that disarmed the quad in flight: "unexplained"). Such what-ifs hold no
-// disturbance past the log's end: a zero sample just after it.
+// log ends with its recorded accident, that last d^ is the accident's own model mismatch, not the
+// environment: a falling vehicle's (measured: 2.5 m/s/s upward, +-1 rad/s/s; held for the horizon
+// under a what-if quad still flying, it lifted it until its land detector saw "ground" and idled
+// it into the same crash, so no mutation avoided it: a crash check that disarmed the quad in
+// flight was "unexplained"), or a weaving rover's yaw acceleration (p07 at seeds 21-23: held, it
+// drove the what-if without the tampered steering gain out of its corridor 3 s past the log's end,
+// and the search blamed the legitimate cruise-speed update instead). So what-ifs of a recorded
+// accident hold no disturbance past the log's end: a zero sample just after it.
 replay::ReplayInput whatif_input(const replay::ReplayInput& in) {
   replay::ReplayInput w = in;
-  if (is_fall(in)) {
+  if (in.accident.recorded_happened.value_or(false)) {
     replay::DisturbanceSample calm;
     calm.t_us = in.t_end_us + 1;
     w.disturbances.push_back(calm);

@@ -135,6 +135,27 @@ TEST(NonSpoofingSuite, TamperedGainThatOscillatesIsTheRootCause) {
   expect_root_cause_is(d, tampered);
 }
 
+// A tampered steering-rate D gain (p07) sets the rover weaving out of its corridor; flown at
+// seed 21 (not the suite's), where the accident is confirmed 3 s after the tampering. Disabling
+// the tampered update avoids it (the re-flown drive completes); disabling the legitimate
+// cruise-speed update only delays it (re-flown: 22.2 s). Before the what-ifs stopped holding the
+// weaving rover's last d^ past the log's end, the what-if without the tampered gain left the
+// corridor under it and the verdict blamed the cruise-speed update alone.
+TEST(NonSpoofingSuite, TamperedSteeringGainIsTheRootCauseNotTheCruiseSpeed) {
+  rvp::proto::Scenario sc = attack_case("p07_rover_square_str_rat_d", 20.0);
+  sc.set_seed(21);
+  const std::vector<std::string> malicious = malicious_params(sc);
+  ASSERT_EQ(malicious.size(), 1u);
+  const rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
+  const Diagnosis d = diagnose(f.input);
+  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  expect_root_cause_is(d, malicious.front());
+  EXPECT_EQ(d.verdict.find("WP_SPEED"), std::string::npos) << d.verdict;
+}
+
 // Two malicious updates among ten (paper Table IV, two root-cause parameters): the quad's
 // velocity and position P gains, each x4, harmless alone and oscillating together. Disabling
 // either avoids the accident, so each is a minimal root cause; the eight legitimate updates are
