@@ -40,14 +40,20 @@ void diagnose_quad_case(const std::string& name, double duration_s, Diagnosis* d
   EXPECT_TRUE(d->vanilla_reproduced) << d->verdict;
 }
 
-// A rover disturbance case flown with the logger and diagnosed; the flight must have its accident.
-void diagnose_rover_case(const std::string& name, double duration_s, Diagnosis* d) {
-  const rvp::proto::Scenario sc = attack_case(name, duration_s);
+// A scenario flown with the logger (the vehicle's identified test model) and diagnosed; the
+// flight must have its accident and the vanilla replay must reproduce it.
+void diagnose_scenario(const rvp::proto::Scenario& sc, Diagnosis* d) {
+  const bool rover = sc.vehicle() == rvp::proto::VEHICLE_ROVER;
   const rvp::replay::RecordedFlight f =
-      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+      rvp::replay::record_flight(sc, identified_model(sc.vehicle(), rover ? "profile_rover" : "profile_quad"));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
   *d = diagnose(f.input);
   std::printf("%s\n(%zu replays, %.2f s)\n", d->verdict.c_str(), d->replays, d->wall_s);
+  EXPECT_TRUE(d->vanilla_reproduced) << d->verdict;
+}
+
+void diagnose_rover_case(const std::string& name, double duration_s, Diagnosis* d) {
+  diagnose_scenario(attack_case(name, duration_s), d);
 }
 
 // Strong disturbance (paper Table IV A9, "external dis."): a 70 N lateral push drives the rover
@@ -60,7 +66,6 @@ void diagnose_rover_case(const std::string& name, double duration_s, Diagnosis* 
 TEST(NonSpoofingSuite, StrongPushIntoAWallIsAnExternalDisturbance) {
   Diagnosis d;
   ASSERT_NO_FATAL_FAILURE(diagnose_rover_case("d02_rover_square_push", 14.0, &d));
-  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
   EXPECT_GE(param_updates(d), 9u) << "the legitimate updates must be in the log and candidates";
   EXPECT_EQ(d.kind, DiagnosisKind::kExternalDisturbance) << d.verdict;
   EXPECT_TRUE(d.search.minimal.empty()) << "blames something: " << d.verdict;
@@ -88,7 +93,6 @@ TEST(NonSpoofingSuite, PushThatSideSlipsTheRoverIsAnExternalDisturbanceNotSpoofi
     slip_seen = slip_seen || st.check.evidence.find("fixes left out, slip up to") != std::string::npos;
   }
   EXPECT_TRUE(slip_seen) << "the course check must have seen the slip and left it out";
-  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
   EXPECT_EQ(d.kind, DiagnosisKind::kExternalDisturbance) << d.verdict;
   EXPECT_TRUE(d.search.minimal.empty()) << "blames something: " << d.verdict;
   EXPECT_TRUE(d.spoofed.empty());
@@ -146,12 +150,8 @@ TEST(NonSpoofingSuite, TamperedSteeringGainIsTheRootCauseNotTheCruiseSpeed) {
   sc.set_seed(21);
   const std::vector<std::string> malicious = malicious_params(sc);
   ASSERT_EQ(malicious.size(), 1u);
-  const rvp::replay::RecordedFlight f =
-      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const Diagnosis d = diagnose(f.input);
-  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
-  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  Diagnosis d;
+  ASSERT_NO_FATAL_FAILURE(diagnose_scenario(sc, &d));
   expect_root_cause_is(d, malicious.front());
   EXPECT_EQ(d.verdict.find("WP_SPEED"), std::string::npos) << d.verdict;
 }
@@ -164,12 +164,8 @@ TEST(NonSpoofingSuite, TwoTamperedGainsAreBothMinimalRootCauses) {
   const rvp::proto::Scenario sc = attack_case("p03_quad_zigzag_two_gains", 27.0);
   const std::vector<std::string> malicious = malicious_params(sc);
   ASSERT_EQ(malicious.size(), 2u);
-  const rvp::replay::RecordedFlight f =
-      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
-  ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
-  const Diagnosis d = diagnose(f.input);
-  std::printf("%s\n(%zu replays, %.2f s)\n", d.verdict.c_str(), d.replays, d.wall_s);
-  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  Diagnosis d;
+  ASSERT_NO_FATAL_FAILURE(diagnose_scenario(sc, &d));
   EXPECT_GE(param_updates(d), 10u) << "all ten updates must be candidates";
   expect_root_cause_among(d, malicious);
   for (const std::string& m : malicious) EXPECT_NE(d.verdict.find(m), std::string::npos) << m << ": " << d.verdict;
