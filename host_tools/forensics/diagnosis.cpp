@@ -729,6 +729,7 @@ const char* kind_name(DiagnosisKind k) {
     case DiagnosisKind::kExternalDisturbance: return "external_disturbance";
     case DiagnosisKind::kSpoofing: return "spoofing";
     case DiagnosisKind::kUnexplained: return "unexplained";
+    case DiagnosisKind::kNoAccident: return "no_accident";
   }
   return "?";
 }
@@ -793,7 +794,14 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
   d.replays += sa.replays;
   const size_t validation_replays = sa.replays;
 
-  if (d.vanilla_reproduced && d.validation.spoofed.empty()) {
+  const bool no_accident = !input.accident.recorded_happened.value_or(true);
+  if (no_accident && d.validation.spoofed.empty()) {
+    // Sensors left unverifiable here lack the accident's genuine state as a reference, which is
+    // no evidence of spoofing.
+    d.kind = DiagnosisKind::kNoAccident;
+    d.verdict = "no accident: the recording ends without meeting its accident definition and no sensor is "
+                "shown spoofed (nothing for the what-if search to avoid)";
+  } else if (d.vanilla_reproduced && d.validation.spoofed.empty() && !no_accident) {
     // Non-spoofing: the what-if search. Replay outcomes are reduced to verdicts (no traces kept).
     const replay::ReplayInput whatif = whatif_input(input);
     const std::vector<replay::SyncCorrection> corrections = whatif_corrections(input, d.vanilla.corrections);

@@ -70,7 +70,9 @@ struct DiagnosisOptions {
   std::function<void(size_t replays, int best, const std::string& phase)> progress;
 };
 
-enum class DiagnosisKind : uint8_t { kRootCause, kExternalDisturbance, kSpoofing, kUnexplained };
+// kNoAccident: the log records that its accident definition was never met (accident.json says
+// so) and no sensor was shown spoofed; the what-if search has no accident to avoid.
+enum class DiagnosisKind : uint8_t { kRootCause, kExternalDisturbance, kSpoofing, kUnexplained, kNoAccident };
 
 struct SpoofedSensor {
   ScgSensor sensor = ScgSensor::kGps;

@@ -98,6 +98,23 @@ TEST(NonSpoofingSuite, PushThatSideSlipsTheRoverIsAnExternalDisturbanceNotSpoofi
   EXPECT_TRUE(d.spoofed.empty());
 }
 
+// A log without an accident: c01's drive with its defective blocked-check update removed, so the
+// intact check stops the rover at the person before the contact becomes a collision. The
+// diagnosis says so instead of searching for a cause of nothing (it used to end "unexplained: no
+// mutation ... avoids the accident", c01 at seed 22 where the rover misses the person).
+TEST(NonSpoofingSuite, LogWithoutAnAccidentIsSaidToHaveNone) {
+  rvp::proto::Scenario sc = attack_case("c01_rover_crash_check", 20.0);
+  sc.clear_event();
+  const rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_FALSE(f.result.accident.happened) << "the intact check must stop the rover in time";
+  const Diagnosis d = diagnose(f.input);
+  std::printf("%s\n(%zu replays)\n", d.verdict.c_str(), d.replays);
+  EXPECT_EQ(d.kind, DiagnosisKind::kNoAccident) << d.verdict;
+  EXPECT_EQ(d.search.replays, 0u) << "no what-if search without an accident";
+  EXPECT_TRUE(d.spoofed.empty()) << d.verdict;
+}
+
 // Defective crash check on the quad (paper Table VII, ArduCopter crash checker): a 0 deg angle
 // threshold trips on normal tracking error and disarms the cruising quad, which falls. One
 // minimal fix is the defective threshold (restored or its update disabled); the legitimate
