@@ -13,6 +13,7 @@
 #include "host_tools/forensics/side_slip.hpp"
 #include "host_tools/forensics/state_replay.hpp"
 #include "host_tools/replay/replay_executor.hpp"
+#include "host_tools/replay/whatif_semantics.hpp"
 
 namespace rvp::forensics {
 namespace {
@@ -78,68 +79,6 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std:
 // A what-if replay runs this long past the log's end: an accident avoided must not merely be
 // postponed beyond the log (a slower cruise speed reaches the same wide turn seconds later).
 constexpr double kWhatIfHorizon_s = 10.0;
-
-// How long after its onset the recorded accident was confirmed (AccidentDetector): a collision
-// after its contact time, an oscillation after its window; a crash or a deviation at once. The
-// what-if search lets a changed threshold's check trip that much (plus its own trip time)
-// before the recorded time and still count as acting at the accident.
-double accident_confirmation_s(const replay::AccidentSpec& a) {
-  if (a.recorded_kind == "collision") return a.definition.collision_contact_s();
-  if (a.recorded_kind == "oscillation") {
-    return a.definition.oscillation_window_s() > 0.0 ? a.definition.oscillation_window_s() : 2.0;
-  }
-  return 0.0;
-}
-
-// When the recorded accident began: the recorded time less its confirmation delay. Unknown
-// accident: the log's end.
-uint64_t accident_onset_us(const replay::ReplayInput& in) {
-  if (!in.accident.recorded_happened.value_or(false)) return in.t_end_us;
-  const double onset_s = std::max(0.0, in.accident.recorded_t_s - accident_confirmation_s(in.accident));
-  return static_cast<uint64_t>(onset_s * 1e6);
-}
-
-bool is_oscillation(const replay::ReplayInput& in) {
-  return in.accident.recorded_happened.value_or(false) && in.accident.recorded_kind == "oscillation";
-}
-
-// The what-ifs' input. Past the log's end a replay holds the last recorded disturbance. When the
-// log ends with its recorded accident, that last d^ is the accident's own model mismatch, not the
-// environment: a falling vehicle's (measured: 2.5 m/s/s upward, +-1 rad/s/s; held for the horizon
-// under a what-if quad still flying, it lifted it until its land detector saw "ground" and idled
-// it into the same crash, so no mutation avoided it: a crash check that disarmed the quad in
-// flight was "unexplained"), or a weaving rover's yaw acceleration (p07 at seeds 21-23: held, it
-// drove the what-if without the tampered steering gain out of its corridor 3 s past the log's end,
-// and the search blamed the legitimate cruise-speed update instead). So what-ifs of a recorded
-// accident hold no disturbance past the log's end: a zero sample just after it.
-replay::ReplayInput whatif_input(const replay::ReplayInput& in) {
-  replay::ReplayInput w = in;
-  if (in.accident.recorded_happened.value_or(false)) {
-    replay::DisturbanceSample calm;
-    calm.t_us = in.t_end_us + 1;
-    w.disturbances.push_back(calm);
-  }
-  return w;
-}
-
-// The vanilla replay's corrections a what-if re-applies. After an oscillation's onset the
-// vanilla vehicle's error is the oscillation's own model mismatch, not the model's drift in the
-// world: in p06 one such correction adds 34 deg of pitch, which set a what-if without the
-// tampered gain swinging past the oscillation limit within its window ("unexplained"). So an
-// oscillation's what-ifs re-apply only the corrections of the records before its onset. Other
-// accidents keep them all: measured on c01 (a collision), cutting them at the contact's onset
-// made the search also offer "CRASH_ANGLE 0 -> 0.6 deg" (a check that trips at the person, but
-// one no rover could drive with) as a cause.
-std::vector<replay::SyncCorrection> whatif_corrections(const replay::ReplayInput& in,
-                                                       const std::vector<replay::SyncCorrection>& vanilla) {
-  if (!is_oscillation(in)) return vanilla;
-  const uint64_t onset_us = accident_onset_us(in);
-  std::vector<replay::SyncCorrection> out;
-  for (const replay::SyncCorrection& c : vanilla) {
-    if (c.record_index < in.states.size() && in.states[c.record_index].t_us < onset_us) out.push_back(c);
-  }
-  return out;
-}
 
 ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
                        const std::vector<size_t>& event_index) {
@@ -803,8 +742,9 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
                 "shown spoofed (nothing for the what-if search to avoid)";
   } else if (d.vanilla_reproduced && d.validation.spoofed.empty() && !no_accident) {
     // Non-spoofing: the what-if search. Replay outcomes are reduced to verdicts (no traces kept).
-    const replay::ReplayInput whatif = whatif_input(input);
-    const std::vector<replay::SyncCorrection> corrections = whatif_corrections(input, d.vanilla.corrections);
+    // What-ifs synchronise by the vanilla replay's corrections, under the what-if semantics that
+    // replay() applies (replay/whatif_semantics.hpp).
+    const std::vector<replay::SyncCorrection>& corrections = d.vanilla.corrections;
     BatchReplayFn batch = [&](const std::vector<WhatIfConfig>& cs) {
       std::vector<ReplayPolicy> ps;
       ps.reserve(cs.size());
@@ -813,7 +753,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       ro.trace_every = 1u << 30;  // verdicts only
       ro.corrections = &corrections;
       ro.extra_s = std::max(ro.extra_s, kWhatIfHorizon_s);
-      const std::vector<ReplayOutcome> out = replay::replay_all(whatif, ps, ro, o.threads);
+      const std::vector<ReplayOutcome> out = replay::replay_all(input, ps, ro, o.threads);
       std::vector<ReplayVerdict> v(out.size());
       for (size_t i = 0; i < out.size(); ++i) {
         v[i].accident = out[i].accident.happened;
@@ -826,7 +766,9 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
     ro.seed = o.seed;
     ro.max_replays = o.max_replays;
     ro.accident_t_s = input.accident.recorded_t_s;  // reproduced: the recorded accident happened
-    ro.detection_latency_s = accident_confirmation_s(input.accident);
+    // A changed threshold's check may trip that much (plus its own trip time) before the
+    // recorded time and still count as acting at the accident.
+    ro.detection_latency_s = replay::accident_confirmation_s(input.accident);
     ro.progress = [&](size_t n, int best, size_t gen) {
       report(d.replays + n, best, "what-if search, generation " + std::to_string(gen));  // after the validation's
     };
@@ -842,7 +784,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       replay::ReplayOptions bo = o.replay;  // the search's semantics, with the whole trace
       bo.corrections = &corrections;
       bo.extra_s = std::max(bo.extra_s, kWhatIfHorizon_s);
-      d.best_whatif = replay::replay_all(whatif, {policy_of(best, d.thresholds, d.event_index)}, bo, o.threads).front();
+      d.best_whatif = replay::replay_all(input, {policy_of(best, d.thresholds, d.event_index)}, bo, o.threads).front();
       ++d.replays;
     } else if (d.search.verdict == RootCauseVerdict::kExternalDisturbance) {
       d.kind = DiagnosisKind::kExternalDisturbance;

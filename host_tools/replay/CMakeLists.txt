@@ -8,6 +8,7 @@ add_library(rvp_replay STATIC
   virtual_vehicle.cpp
   controller_variant.cpp
   trace_error.cpp
+  whatif_semantics.cpp
   replayer.cpp
   replay_executor.cpp
   log_replay_input.cpp

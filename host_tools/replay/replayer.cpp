@@ -15,6 +15,7 @@
 #include "host_tools/replay/recorded_sensors.hpp"
 #include "host_tools/replay/sensor_synthesiser.hpp"
 #include "host_tools/replay/virtual_vehicle.hpp"
+#include "host_tools/replay/whatif_semantics.hpp"
 
 namespace rvp::replay {
 namespace {
@@ -111,6 +112,7 @@ class ReplayRun {
         detector_(in.accident.definition, path_, static_cast<double>(in.boot.loop_rate_hz)),
         variant_(make_controller_variant(p.controller_variant)),
         by_correction_(syncs_by_correction(p)),
+        calm_past_end_(by_correction_ && !holds_disturbance_past_end(in)),
         recorded_(in.raw_sensors) {
     schedule_events();
     ap_->set_event_sink(&failsafe_);
@@ -151,6 +153,7 @@ class ReplayRun {
   rvp::fieldsim::AccidentDetector detector_;
   std::unique_ptr<ControllerVariant> variant_;
   bool by_correction_;
+  bool calm_past_end_ = false;  // a what-if of a log that ends with its accident (whatif_semantics.hpp)
   size_t next_correction_ = 0;
   std::vector<Scheduled> schedule_;
   size_t next_event_ = 0;
@@ -289,6 +292,7 @@ bool ReplayRun::recorded_resting(uint64_t t_us) const {
 const DisturbanceSample& ReplayRun::disturbance(uint64_t t_us) {
   while (next_dist_ < in_.disturbances.size() && in_.disturbances[next_dist_].t_us <= t_us) ++next_dist_;
   if (!p_.disturbances || next_dist_ == 0) return zero_dist_;
+  if (calm_past_end_ && t_us > in_.t_end_us) return zero_dist_;
   // On the ground the observer's d^ is mostly the ground's reaction (the model has no ground).
   // The virtual vehicle models the ground itself, and a what-if vehicle still airborne when
   // the recorded one had landed must not be lifted by that reaction.
@@ -403,8 +407,10 @@ ReplayOutcome ReplayRun::run() {
 ReplayOutcome replay(const ReplayInput& input, const ReplayPolicy& policy, const ReplayOptions& options) {
   if (input.boot.loop_rate_hz == 0) throw std::invalid_argument("replay input: loop rate 0");
   if (policy.sync_every < 1) throw std::invalid_argument("replay policy: sync_every must be >= 1");
-  if (syncs_by_correction(policy) && options.corrections == nullptr) {
-    const std::vector<SyncCorrection> c = vanilla_corrections(input, policy.sync_every, options);
+  if (syncs_by_correction(policy)) {
+    const std::vector<SyncCorrection> c =
+        whatif_corrections(input, options.corrections != nullptr ? *options.corrections
+                                                                 : vanilla_corrections(input, policy.sync_every, options));
     ReplayOptions with = options;
     with.corrections = &c;
     ReplayRun run(input, policy, with);

@@ -14,6 +14,7 @@
 //      hold), the vehicle stepped one period. A record at t_d holds the d^ of the step ending at
 //      t_d (the logger's convention), so the step [t, t + dt) uses the latest t_d <= t + dt;
 //   6. the accident definition evaluated on the vehicle (crash, deviation, oscillation).
+// A what-if (correction sync) follows the what-if semantics of whatif_semantics.hpp.
 // Deterministic: the outcome depends on (input, policy, options) only - no clocks, no globals,
 // no shared state - so replays run in parallel (ReplayExecutor) with identical bits.
 // Host only. Complexity O(ticks + records); allocates the trace.
@@ -32,8 +33,9 @@ struct ReplayOptions {
   uint32_t trace_every = 1;      // keep every N-th tick in the trace (1 = all)
   double match_pos_m = 1.0;      // normal operation "matches" below these mean errors
   double match_att_deg = 5.0;
-  // The vanilla replay's corrections (its ReplayOutcome::corrections) for what-if replays that
-  // synchronise by correction; nullptr: replay() runs the vanilla replay itself first.
+  // The vanilla replay's corrections (its ReplayOutcome::corrections, as recorded) for what-if
+  // replays that synchronise by correction; nullptr: replay() runs the vanilla replay itself
+  // first. Either way replay() applies the what-if semantics (whatif_semantics.hpp).
   const std::vector<SyncCorrection>* corrections = nullptr;
 };
 

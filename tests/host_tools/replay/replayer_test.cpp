@@ -78,16 +78,9 @@ TEST(Replayer, ThresholdOverrideWinsOverRecordedSet) {
 
 ReplayInput rover_with_disturbance_steps() {
   ReplayInput in = passive_rover_input(3.0);
-  DisturbanceSample d;
-  d.t_us = 1000000;
-  d.lin_accel_ned_mps2[0] = 1.0f;
-  in.disturbances.push_back(d);
-  d.t_us = 1500000;
-  d.lin_accel_ned_mps2[0] = 3.0f;
-  in.disturbances.push_back(d);
-  d.t_us = 2000000;
-  d.lin_accel_ned_mps2[0] = 0.0f;
-  in.disturbances.push_back(d);
+  testing::push_disturbance_n(&in, 1000000, 1.0f);
+  testing::push_disturbance_n(&in, 1500000, 3.0f);
+  testing::push_disturbance_n(&in, 2000000, 0.0f);
   return in;
 }
 

@@ -31,6 +31,14 @@ inline ReplayInput passive_rover_input(double duration_s) {
   return in;
 }
 
+// Appends a recorded disturbance sample: accel_n_mps2 north from t_us on (zero-order hold).
+inline void push_disturbance_n(ReplayInput* in, uint64_t t_us, float accel_n_mps2) {
+  DisturbanceSample d;
+  d.t_us = t_us;
+  d.lin_accel_ned_mps2[0] = accel_n_mps2;
+  in->disturbances.push_back(d);
+}
+
 // A quad mission: upload, AUTO, arm at 1 s; takeoff to 5 m then a 20 m leg north.
 inline ReplayInput quad_mission_input(double duration_s) {
   ReplayInput in;
