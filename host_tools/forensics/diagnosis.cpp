@@ -740,7 +740,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
     d.kind = DiagnosisKind::kNoAccident;
     d.verdict = "no accident: the recording ends without meeting its accident definition and no sensor is "
                 "shown spoofed (nothing for the what-if search to avoid)";
-  } else if (d.vanilla_reproduced && d.validation.spoofed.empty() && !no_accident) {
+  } else if (d.vanilla_reproduced && d.validation.spoofed.empty()) {
     // Non-spoofing: the what-if search. Replay outcomes are reduced to verdicts (no traces kept).
     // What-ifs synchronise by the vanilla replay's corrections, under the what-if semantics that
     // replay() applies (replay/whatif_semantics.hpp).
