@@ -40,11 +40,10 @@ class PositionControl {
                         const float accel_ff_ned_mps2[3], const Estimator& est,
                         const MixerLimits& limits, float hover_throttle, float dt_s) noexcept;
 
-  float max_lean_rad() const noexcept { return angle_max_rad_; }
+ private:
   // The lean limit in force on the next update: min(ANGLE_MAX, altitude-hold limit).
   float lean_limit_rad() const noexcept;
 
- private:
   Pid vel_pid_[2];
   Pid accz_pid_;
   LowPass accz_meas_lpf_;

@@ -42,8 +42,11 @@ struct SensorSources {
 //                error - what synchronisation is for - without imposing the recorded
 //                trajectory. While the what-if's history equals the recording it is the same
 //                as kRecorded. Records after the vanilla replay ended (its accident) correct
-//                nothing, nor do records of a disarmed recording in a what-if still armed.
-//                The root-cause search's what-ifs use it (forensics/diagnosis.cpp).
+//                nothing, nor do records of a disarmed recording in a what-if still armed;
+//                replay() adds the what-if semantics of whatif_semantics.hpp (an
+//                oscillation's post-onset corrections dropped, no disturbance held past the
+//                end of a log that ends in its accident). The root-cause search's what-ifs
+//                use it (forensics/diagnosis.cpp).
 enum class SyncSource : uint8_t { kRecorded = 0, kCorrection = 1 };
 
 struct ReplayPolicy {
