@@ -63,8 +63,9 @@ BenchArgs parse_bench_args(const std::vector<std::string>& args) {
   return b;
 }
 
-// Error vs the truth from arming (the mission) to the end of the replayed trace.
-TraceError error_vs_truth(const rvp::replay::ReplayOutcome& o, const RecordedFlight& f) {
+// Error vs `reference` (the truth, or the vehicle's full-rate estimate) from arming (the
+// mission) to the end of the replayed trace.
+TraceError error_vs(const rvp::replay::ReplayOutcome& o, const std::vector<rvp::replay::StateSample>& reference) {
   uint64_t t_arm = 0;
   for (const rvp::replay::ReplaySample& s : o.trace) {
     if (s.armed) {
@@ -72,7 +73,7 @@ TraceError error_vs_truth(const rvp::replay::ReplayOutcome& o, const RecordedFli
       break;
     }
   }
-  return rvp::replay::trace_error(o.trace, f.truth, t_arm, o.trace.empty() ? 0 : o.trace.back().t_us);
+  return rvp::replay::trace_error(o.trace, reference, t_arm, o.trace.empty() ? 0 : o.trace.back().t_us);
 }
 
 void print_error(const char* label, const TraceError& e) {
@@ -87,12 +88,13 @@ int replay_accuracy(const BenchArgs& b) {
     std::string vehicle, mission;
     double wind;
     TraceError vanilla, baseline, baseline_corr, floor;
+    TraceError vanilla_est, baseline_est;  // vs the full-rate on-board estimate (paper §V-B)
     bool ok = false;
   };
   std::vector<Row> rows;
   for (const char* v : {"quad", "rover"}) {
     for (const char* m : {"square", "star", "straight", "zigzag"}) {
-      for (double w : b.winds) rows.push_back(Row{v, m, w, {}, {}, {}, false});
+      for (double w : b.winds) rows.push_back(Row{v, m, w, {}, {}, {}, {}, {}, {}, false});
     }
   }
   std::atomic<size_t> next{0};
@@ -110,13 +112,16 @@ int replay_accuracy(const BenchArgs& b) {
       ReplayPolicy baseline = vanilla;
       baseline.disturbances = false;
       const rvp::replay::ReplayOutcome o = rvp::replay::replay(f.input, vanilla);
-      r.vanilla = error_vs_truth(o, f);
-      r.baseline = error_vs_truth(rvp::replay::replay(f.input, baseline), f);
+      r.vanilla = error_vs(o, f.truth);
+      r.vanilla_est = error_vs(o, f.estimate);
+      const rvp::replay::ReplayOutcome ob = rvp::replay::replay(f.input, baseline);
+      r.baseline = error_vs(ob, f.truth);
+      r.baseline_est = error_vs(ob, f.estimate);
       // The baseline is a what-if (no disturbance): with recorded-state sync every record pulls
       // it back onto the true path, hiding what the missing disturbance does between records.
       ReplayPolicy baseline_corr = baseline;
       baseline_corr.sync_source = rvp::replay::SyncSource::kCorrection;
-      r.baseline_corr = error_vs_truth(rvp::replay::replay(f.input, baseline_corr), f);
+      r.baseline_corr = error_vs(rvp::replay::replay(f.input, baseline_corr), f.truth);
       // The log's own error: its state records (the vehicle's estimate) against the truth.
       r.floor = rvp::replay::trace_error(f.truth, f.input.states, o.trace.empty() ? 0 : 1000000,
                                          o.trace.empty() ? 0 : o.trace.back().t_us);
@@ -133,7 +138,8 @@ int replay_accuracy(const BenchArgs& b) {
                                : "no state sync");
   std::printf("vehicle mission  wind |  vanilla: mean_pos max_pos mean_att max_att |  no-disturbance baseline"
               " (recorded-state sync): same | pos x | baseline (correction sync): same | pos x |"
-              " log floor (state records vs truth): mean_pos mean_att\n");
+              " log floor (state records vs truth): mean_pos mean_att |"
+              " vs the full-rate on-board estimate (paper §V-B): vanilla mean_pos mean_att, baseline same, pos x\n");
   bool goal = true;
   for (const Row& r : rows) {
     std::printf("%-7s %-8s %4.0f |", r.vehicle.c_str(), r.mission.c_str(), r.wind);
@@ -143,7 +149,10 @@ int replay_accuracy(const BenchArgs& b) {
     std::printf(" %5.1f |", ratio);
     print_error("", r.baseline_corr);
     const double ratio_c = r.vanilla.mean_pos_m > 0 ? r.baseline_corr.mean_pos_m / r.vanilla.mean_pos_m : 0.0;
-    std::printf(" %5.1f | %6.3f %6.2f\n", ratio_c, r.floor.mean_pos_m, r.floor.mean_att_deg);
+    std::printf(" %5.1f | %6.3f %6.2f |", ratio_c, r.floor.mean_pos_m, r.floor.mean_att_deg);
+    const double ratio_e = r.vanilla_est.mean_pos_m > 0 ? r.baseline_est.mean_pos_m / r.vanilla_est.mean_pos_m : 0.0;
+    std::printf(" %6.3f %6.2f %6.3f %6.2f %5.1f\n", r.vanilla_est.mean_pos_m, r.vanilla_est.mean_att_deg,
+                r.baseline_est.mean_pos_m, r.baseline_est.mean_att_deg, ratio_e);
     goal = goal && r.vanilla.mean_pos_m <= 0.5 && r.vanilla.mean_att_deg <= 4.0;
   }
   std::printf("goal (every row mean pos <= 0.5 m, mean att <= 4 deg): %s\n", goal ? "MET" : "NOT MET");

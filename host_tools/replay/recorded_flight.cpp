@@ -13,8 +13,9 @@ namespace {
 class LoggingTruthTap final : public rvp::fieldsim::FlightTap {
  public:
   LoggingTruthTap(rvp::logfile::OnboardLogSink* sink, std::vector<StateSample>* truth,
-                  std::vector<rvp::fieldsim::ControllerSample>* controllers, bool rover)
-      : sink_(sink), truth_(truth), controllers_(controllers), rover_(rover) {}
+                  std::vector<StateSample>* estimate, std::vector<rvp::fieldsim::ControllerSample>* controllers,
+                  bool rover)
+      : sink_(sink), truth_(truth), estimate_(estimate), controllers_(controllers), rover_(rover) {}
   void on_event(const rvp::core::Event& e) noexcept override { sink_->on_event(e); }
   void on_tick(const rvp::fieldsim::TickRecord& r) override {
     sink_->on_tick(r);
@@ -29,12 +30,14 @@ class LoggingTruthTap final : public rvp::fieldsim::FlightTap {
       s.state.rates_body_radps[i] = static_cast<float>(t.rates_body_radps[i]);
     }
     truth_->push_back(s);
+    estimate_->push_back(StateSample{s.t_us, *r.estimate});
     controllers_->push_back(rvp::fieldsim::controller_sample_of(r, rover_));
   }
 
  private:
   rvp::logfile::OnboardLogSink* sink_;
   std::vector<StateSample>* truth_;
+  std::vector<StateSample>* estimate_;
   std::vector<rvp::fieldsim::ControllerSample>* controllers_;
   bool rover_;
 };
@@ -49,7 +52,7 @@ RecordedFlight record_flight(const rvp::proto::Scenario& scenario, const rvp::co
   cfg.loop_rate_hz = quad ? 400u : 50u;
   rvp::logfile::OnboardLogSink sink(
       model, cfg, rvp::logfile::OnboardLogSink::sectors_for_flight(scenario.duration_s(), cfg.loop_rate_hz));
-  LoggingTruthTap tap(&sink, &f.truth, &f.controllers, !quad);
+  LoggingTruthTap tap(&sink, &f.truth, &f.estimate, &f.controllers, !quad);
   options.tap = &tap;
   f.result = rvp::fieldsim::fly(scenario, options);
   sink.finish();

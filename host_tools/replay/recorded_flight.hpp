@@ -20,6 +20,9 @@ struct RecordedFlight {
   rvp::logfile::LogFile log;
   ReplayInput input;               // accident spec from the scenario + the flight's accident
   std::vector<StateSample> truth;  // every tick: truth position, velocity, attitude, rates
+  // Every tick: the vehicle's own state estimate, i.e. a log of the states at the control-loop
+  // rate, the paper's §V-B "ground truth" for replay accuracy (for evaluation only).
+  std::vector<StateSample> estimate;
   // Every tick: the controllers' tracking errors, as a MAYDAY-style instrumentation would log
   // them on the vehicle (for the MAYDAY baseline only; RVPlayer never reads it).
   std::vector<rvp::fieldsim::ControllerSample> controllers;
