@@ -6,6 +6,8 @@ add_library(rvp_storage STATIC
   log_scan.cpp
   log_store.cpp
   log_reader.cpp
-  ram_block_device.cpp)
+  ram_block_device.cpp
+  offload_protocol.cpp
+  offload_server.cpp)
 target_include_directories(rvp_storage PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rvp_storage PUBLIC rvp_core PRIVATE rvp_warnings rvp_embedded_flags)

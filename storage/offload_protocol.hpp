@@ -47,6 +47,8 @@ struct Request {
   uint8_t tag = 0;              // echoed; the k-th sector of a READ burst carries tag + k (mod 256)
   uint32_t first_sector = 0;    // READ
   uint8_t count = 0;            // READ: 1..kMaxBurstSectors
+  uint8_t first_frame = 0;      // READ: where the first sector starts, 0..kDataFramesPerSector
+                                // (kDataFramesPerSector: its trailer only); the others start at 0
   uint32_t digest_sectors = 0;  // DIGEST: CRC-32 over sectors [0, digest_sectors)
 };
 
@@ -78,7 +80,9 @@ constexpr uint32_t data_bytes_in_frame(uint32_t index) noexcept {
 
 // ---- encoding (both ends) ------------------------------------------------------------------
 hal::CanFrame encode_info_request(uint8_t node, uint8_t tag) noexcept;
-hal::CanFrame encode_read_request(uint8_t node, uint8_t tag, uint32_t first_sector, uint8_t count) noexcept;
+// first_frame lets a host that lost frames of a sector ask for the rest of it only.
+hal::CanFrame encode_read_request(uint8_t node, uint8_t tag, uint32_t first_sector, uint8_t count,
+                                  uint8_t first_frame = 0) noexcept;
 hal::CanFrame encode_digest_request(uint8_t node, uint8_t tag, uint32_t sectors) noexcept;
 hal::CanFrame encode_info_reply(uint8_t node, uint8_t tag, uint32_t sector_count) noexcept;
 hal::CanFrame encode_digest_reply(uint8_t node, uint8_t tag, uint32_t crc) noexcept;
@@ -89,7 +93,7 @@ hal::CanFrame encode_trailer(uint8_t node, uint8_t tag, uint32_t sector_index, u
 
 // ---- decoding: each returns false (and leaves *out unspecified) for any frame that is not a
 // well-formed frame of that kind for `node`: wrong identifier or format, DLC != 8, unknown
-// opcode, a READ count outside 1..kMaxBurstSectors, a data index outside 0..85 / 0xFF.
+// opcode, a READ count outside 1..kMaxBurstSectors or first frame past 86, a data index outside 0..85 / 0xFF.
 bool decode_request(const hal::CanFrame& f, uint8_t node, Request* out) noexcept;
 bool decode_reply(const hal::CanFrame& f, uint8_t node, Reply* out) noexcept;
 bool decode_data(const hal::CanFrame& f, uint8_t node, DataFrame* out) noexcept;
