@@ -2,6 +2,8 @@
 # Installs every Debian package the build and the tests need. Idempotent: when all packages are
 # already installed it touches nothing (no apt-get update), so it is cheap to call every time.
 # Run as root (or with sudo available). Usage: scripts/bootstrap.sh
+# qemu-system-x86, busybox-static, cpio and iproute2 are for scripts/vm_can.sh (the SocketCAN tests'
+# guest; it fetches its kernel .deb itself); can-utils (candump, cansend) only helps debugging there.
 set -eu
 
 PACKAGES="
@@ -14,6 +16,8 @@ PACKAGES="
   qemu-user qemu-system-arm
   binutils
   libssl-dev
+  qemu-system-x86 busybox-static cpio iproute2
+  can-utils
 "
 
 missing=""

@@ -1,12 +1,13 @@
 # platform/linux: POSIX HAL (host and Cortex-A7): assert handler, monotonic clock, file block
-# device, file byte source, SCHED_FIFO control thread, log writer thread (header-only template),
-# and the Linux firmware image hil_firmware_linux.
+# device, file byte source, SocketCAN port, SCHED_FIFO control thread, log writer thread
+# (header-only template), and the Linux firmware image hil_firmware_linux.
 find_package(Threads REQUIRED)
 add_library(rvp_platform_linux STATIC
   assert_handler.cpp
   monotonic_clock.cpp
   file_block_device.cpp
   file_byte_source.cpp
+  socketcan_port.cpp
   control_thread.cpp)
 target_link_libraries(rvp_platform_linux PUBLIC rvp_core rvp_storage Threads::Threads PRIVATE rvp_warnings)
 # 64-bit file offsets on 32-bit ARM Linux too (media larger than 2 GiB).
