@@ -54,3 +54,14 @@ add_executable(accident_json_fuzz accident_json_fuzz.cpp ${CMAKE_SOURCE_DIR}/hos
 target_link_libraries(accident_json_fuzz PRIVATE rvp_replay)
 target_compile_options(accident_json_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(accident_json_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# CAN offload frames (storage/offload_*, host_tools/offload): a hostile bus into both ends.
+add_executable(offload_frames_fuzz offload_frames_fuzz.cpp
+  ${CMAKE_SOURCE_DIR}/storage/offload_protocol.cpp
+  ${CMAKE_SOURCE_DIR}/storage/offload_server.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/offload/offload_client.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/offload/sector_sink.cpp)
+target_link_libraries(offload_frames_fuzz PRIVATE rvp_storage rvp_platform_linux)
+target_include_directories(offload_frames_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(offload_frames_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(offload_frames_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
