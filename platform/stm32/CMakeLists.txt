@@ -1,6 +1,9 @@
 # platform/stm32: Cortex-M4F bare-metal start-up, linker scripts, semihosting, firmware images.
+# bxcan_port + boards/stm32f427/can1_board: CAN1 driver and its board hook; compiled on every M4
+# build, linked only where referenced (--gc-sections), unit-tested on the host over a register
+# model (tests/platform/stm32).
 add_library(rvp_platform_stm32 STATIC startup.cpp semihosting.cpp assert_handler.cpp
-  semihost_file.cpp semihost_block_device.cpp)
+  semihost_file.cpp semihost_block_device.cpp bxcan_port.cpp boards/stm32f427/can1_board.cpp)
 target_include_directories(rvp_platform_stm32 PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rvp_platform_stm32 PUBLIC rvp_core rvp_storage PRIVATE rvp_warnings)
 
