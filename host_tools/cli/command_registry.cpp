@@ -12,10 +12,12 @@ const Command& sysid_command();
 const Command& profile_command();
 const Command& replay_command();
 const Command& diagnose_command();
+const Command& offload_command();
 
 const std::vector<const Command*>& commands() {
   static const std::vector<const Command*> all = {&fly_command(), &eval_command(), &log_command(), &sysid_command(),
-                                                  &profile_command(), &replay_command(), &diagnose_command()};
+                                                  &profile_command(), &replay_command(), &diagnose_command(),
+                                                  &offload_command()};
   return all;
 }
 

@@ -54,6 +54,8 @@ OffloadClient::OffloadClient(hal::CanPort* port, SectorSink* sink, OffloadClient
     : port_(port), sink_(sink), cfg_(config) {
   cfg_.burst_sectors = std::clamp<uint8_t>(cfg_.burst_sectors, 1, so::kMaxBurstSectors);
   cfg_.node = std::min<uint8_t>(cfg_.node, so::kMaxNode);
+  burst_now_ = cfg_.burst_sectors;
+  progress_.burst_sectors = progress_.min_burst_sectors = burst_now_;
 }
 
 void OffloadClient::poll(uint64_t now_us) {
@@ -64,7 +66,10 @@ void OffloadClient::poll(uint64_t now_us) {
   if (!requested_) {
     request(now_us);
   } else if (now_us >= deadline_us_) {
-    keep_partial();  // a timeout: keep what arrived of the sector we wait for
+    if (phase_ == Phase::kRead) {  // silence inside a burst: its tail was lost
+      keep_partial();
+      shrink_burst();
+    }
     retry(now_us);
   }
   send_pending();
@@ -87,7 +92,8 @@ void OffloadClient::request(uint64_t now_us) {
       break;
     case Phase::kRead:
       burst_first_ = have;
-      burst_count_ = std::min<uint32_t>(cfg_.burst_sectors, progress_.total_sectors - have);
+      burst_count_ = std::min<uint32_t>(burst_now_, progress_.total_sectors - have);
+      burst_lost_ = false;
       burst_.assign(burst_count_, SectorBuffer{});
       if (partial_sector_ == have) burst_[0] = partial_;
       pending_ = so::encode_read_request(cfg_.node, tag_, burst_first_, static_cast<uint8_t>(burst_count_),
@@ -120,6 +126,15 @@ void OffloadClient::keep_partial() {
   if (phase_ != Phase::kRead || have < burst_first_ || have >= burst_first_ + burst_count_) return;
   partial_ = burst_[have - burst_first_];
   partial_sector_ = have;
+}
+
+// Frames were lost: most likely our receive buffer overflowed. Ask for less at a time.
+void OffloadClient::shrink_burst() {
+  burst_lost_ = true;
+  clean_bursts_ = 0;
+  burst_now_ = std::max<uint32_t>(1, burst_now_ / 2);
+  progress_.burst_sectors = burst_now_;
+  progress_.min_burst_sectors = std::min(progress_.min_burst_sectors, burst_now_);
 }
 
 void OffloadClient::retry(uint64_t now_us) {
@@ -274,6 +289,11 @@ void OffloadClient::keep_sector(const SectorBuffer& b, uint64_t /*now_us*/) {
   }
   if (progress_.have_sectors == burst_first_ + burst_count_) {
     requested_ = false;  // burst complete: the next poll asks for the next one
+    if (!burst_lost_ && ++clean_bursts_ >= 4 && burst_now_ < cfg_.burst_sectors) {
+      ++burst_now_;
+      clean_bursts_ = 0;
+    }
+    progress_.burst_sectors = burst_now_;
     if (progress_.have_sectors == progress_.total_sectors) {
       sink_->flush();
       phase_ = Phase::kVerifyAll;
@@ -285,6 +305,7 @@ void OffloadClient::sector_failed(uint64_t now_us, bool keep_frames) {
   ++progress_.sectors_failed;
   if (keep_frames) {
     keep_partial();
+    shrink_burst();
   } else {
     partial_sector_ = UINT32_MAX;
   }

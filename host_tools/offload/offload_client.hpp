@@ -12,6 +12,12 @@
 //   CRC-32 does not match is asked for whole again. Finally DIGEST(n) must equal the CRC-32 of
 //   everything pulled; only then is the pull done.
 //
+// Flow control: the vehicle sends a burst as fast as its bus takes it, and a host that reads
+// slower (a loaded PC, a virtual vcan bus with no bit rate) loses what overflows its socket
+// buffer. So the burst adapts: a sector that lost frames halves it (down to 1 sector, 87 frames,
+// which any socket buffer holds), and every 4 bursts in a row without a loss add a sector, up to
+// burst_sectors.
+//
 // Driven by poll(now_us) from one thread (time is the caller's, so tests run on simulated time).
 // Limits: retries of one request without progress are bounded (config); a vehicle ERROR reply, an
 // unknown protocol version or a final digest mismatch (the medium changed during the pull) fail
@@ -48,6 +54,8 @@ struct OffloadProgress {
   uint64_t frames_ignored = 0;    // not ours, stale tags, malformed
   uint32_t sectors_failed = 0;    // sectors that arrived incomplete or with a wrong CRC
   uint32_t retries = 0;           // requests re-sent after a timeout or a failed sector
+  uint32_t burst_sectors = 0;     // the adaptive burst now
+  uint32_t min_burst_sectors = 0; // the smallest it went down to
 };
 
 class OffloadClient {
@@ -81,6 +89,7 @@ class OffloadClient {
   void sector_failed(uint64_t now_us, bool keep_frames);
   void keep_sector(const SectorBuffer& b, uint64_t now_us);
   void keep_partial();
+  void shrink_burst();
   void retry(uint64_t now_us);
   void fail(const std::string& why);
   uint32_t local_crc_state(uint32_t sectors) const;
@@ -100,6 +109,9 @@ class OffloadClient {
   uint64_t deadline_us_ = 0;
   uint32_t retries_in_a_row_ = 0;
 
+  uint32_t burst_now_ = 1;        // adaptive burst length (flow control)
+  uint32_t clean_bursts_ = 0;     // bursts in a row that lost nothing
+  bool burst_lost_ = false;       // the outstanding burst lost frames
   uint32_t burst_first_ = 0;      // READ: first sector of the outstanding burst
   uint32_t burst_count_ = 0;
   std::vector<SectorBuffer> burst_;
