@@ -26,6 +26,14 @@ set -euo pipefail
 readonly EXIT_ENV=77
 readonly GUEST_MODULES="can can_raw vcan virtio_pci 9pnet_virtio 9p ${RVP_VM_MODULES:-}"
 CACHE=${RVP_VM_CACHE:-${XDG_CACHE_HOME:-${HOME:-/root}/.cache}/rvplayer-vm}
+CLEANUP=()  # temporary dirs, removed on any exit (an unpacked kernel is ~400 MB)
+
+temp_dir() {  # temp_dir VAR PARENT: a new directory, removed at exit
+  local d
+  d=$(mktemp -d "$2/.vm_can.XXXXXX")
+  CLEANUP+=("$d")
+  printf -v "$1" '%s' "$d"
+}
 
 env_fail() {
   echo "vm_can: cannot run the CAN test VM on this machine: $*" >&2
@@ -72,14 +80,12 @@ fetch_kernel_deb() {
   local kver=$1 deb="$CACHE/linux-image-$1.deb" tmp
   [ -s "$deb" ] && return 0
   echo "vm_can: downloading linux-image-$kver (once, ~70 MB) into $CACHE" >&2
-  tmp=$(mktemp -d "$CACHE/.download.XXXXXX")
+  temp_dir tmp "$CACHE"
   if ! (cd "$tmp" && apt-get download "linux-image-$kver" >/dev/null 2>"$tmp/err"); then
     sed 's/^/  apt-get: /' "$tmp/err" >&2
-    rm -rf "$tmp"
     env_fail "could not download linux-image-$kver (no package source? try 'apt-get update', or set RVP_VM_KVER to an available version)"
   fi
   mv "$tmp"/linux-image-*.deb "$deb"
-  rm -rf "$tmp"
 }
 
 # Prints, in load order (dependencies first), the module files needed for $GUEST_MODULES, found
@@ -155,9 +161,9 @@ prepare_boot_files() {
   [ -s "$INITRD" ] && [ -s "$VMLINUZ" ] && return 0
   fetch_kernel_deb "$KVER"
   echo "vm_can: building the guest initramfs for $KVER (once)" >&2
-  tree=$(mktemp -d "$CACHE/.kernel.XXXXXX")
-  root=$(mktemp -d "$CACHE/.initrd.XXXXXX")
-  dpkg-deb -x "$CACHE/linux-image-$KVER.deb" "$tree" || { rm -rf "$tree" "$root"; env_fail "cannot unpack linux-image-$KVER.deb (remove it from $CACHE to download again)"; }
+  temp_dir tree "$CACHE"
+  temp_dir root "$CACHE"
+  dpkg-deb -x "$CACHE/linux-image-$KVER.deb" "$tree" || { rm -f "$CACHE/linux-image-$KVER.deb"; env_fail "cannot unpack linux-image-$KVER.deb (removed from $CACHE: the next run downloads it again)"; }
   mkdir -p "$root"/{bin,dev,proc,sys,host,modules}
   cp "$(command -v busybox)" "$root/bin/busybox"
   module_closure "$tree/lib/modules/$KVER" > "$root/modules.list"
@@ -169,11 +175,10 @@ prepare_boot_files() {
   done < "$root/modules.list"
   rm "$root/modules.list"
   write_init "$root/init"
-  (cd "$root" && find . | cpio -o -H newc --quiet | gzip -1) > "$INITRD.tmp.$$"
-  cp "$tree/boot/vmlinuz-$KVER" "$VMLINUZ.tmp.$$"
-  mv "$INITRD.tmp.$$" "$INITRD"  # renames: a concurrent run never sees a half-written file
-  mv "$VMLINUZ.tmp.$$" "$VMLINUZ"
-  rm -rf "$tree" "$root"
+  (cd "$root" && find . | cpio -o -H newc --quiet | gzip -1) > "$tree/initrd"
+  # Renames, so a concurrent run never sees a half-written file.
+  mv "$tree/boot/vmlinuz-$KVER" "$VMLINUZ"
+  mv "$tree/initrd" "$INITRD"
 }
 
 # The per-run script, run by the guest's bash inside the chroot.
@@ -230,13 +235,13 @@ main() {
     sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2
     exit 2
   fi
+  trap 'rm -rf "${CLEANUP[@]}"' EXIT
   check_tools
   mkdir -p "$CACHE" || env_fail "cannot create the cache directory $CACHE (set RVP_VM_CACHE)"
   KVER=$(resolve_kver)
   prepare_boot_files
   local ctl
-  ctl=$(mktemp -d "${TMPDIR:-/tmp}/vm_can.XXXXXX")
-  trap 'rm -rf "$ctl"' EXIT
+  temp_dir ctl "${TMPDIR:-/tmp}"
   write_guest_script "$ctl" "$@"
   run_guest "$ctl"
 }
