@@ -143,6 +143,26 @@ TEST(OffloadClient, ASlowReceiverLosesFramesButNotSectors) {
   EXPECT_GT(host.rx_overflows(), 0u);
 }
 
+TEST(OffloadClient, AStalledReaderMakesTheBurstShrinkUntilItFitsItsBuffer) {
+  test::SimCanBus bus;
+  Vehicle v(bus, 200, 8);
+  auto& host = bus.add_port(3, 300);  // room for 3 sectors' frames
+  MemorySectorSink sink;
+  OffloadClient c(&host, &sink, config());
+  uint64_t now = 0;
+  for (uint64_t step = 0; !c.done() && step < 20000000; ++step) {
+    v.server.poll();
+    bus.step(1);
+    if (step % 400 == 0) c.poll(now);  // a busy host: it reads its socket every 50 ms only
+    now += kStepUs;
+  }
+  ASSERT_EQ(c.phase(), OffloadClient::Phase::kDone) << c.error();
+  EXPECT_EQ(sink.bytes(), v.image);
+  EXPECT_LE(c.progress().min_burst_sectors, 3u) << "a 16-sector burst (1392 frames) cannot fit";
+  // Once small enough, little is lost: the wire carries less than twice the image's frames.
+  EXPECT_LT(bus.frames_on_wire(), 2u * 200u * 87u);
+}
+
 class OffloadClientFile : public ::testing::Test {
  protected:
   void SetUp() override {
