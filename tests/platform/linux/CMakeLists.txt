@@ -14,3 +14,12 @@ if(RVP_IS_HOST AND NOT RVP_SANITIZE)
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/vm_can.sh $<TARGET_FILE:platform_linux_socketcan_port_test>)
   set_tests_properties(socketcan_port_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS vm)
 endif()
+# CAN log offload end to end over real SocketCAN (storage/OFFLOAD.md): in the same kind of guest,
+# offload_server_linux serves a 0.5 MiB medium on vcan0 and `rvplayer offload pull` copies it,
+# interrupted and resumed, then fresh; byte-identical (offload_vm_guest.sh).
+if(RVP_IS_HOST AND NOT RVP_SANITIZE)
+  add_test(NAME offload_socketcan_vm
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/vm_can.sh ${CMAKE_CURRENT_SOURCE_DIR}/offload_vm_guest.sh
+      $<TARGET_FILE:rvplayer> $<TARGET_FILE:offload_server_linux>)
+  set_tests_properties(offload_socketcan_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS vm)
+endif()
