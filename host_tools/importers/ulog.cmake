@@ -1,0 +1,5 @@
+# PX4 ULog importer (.ulg -> ImportedFlight): the ULog reader, the PX4 -> ArduPilot parameter and
+# mode tables, the topic mapping. Included by host_tools/importers/CMakeLists.txt.
+add_library(rvp_importer_ulog STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/ulog_reader.cpp)
+target_link_libraries(rvp_importer_ulog PUBLIC rvp_importers_common PRIVATE rvp_warnings)
