@@ -3,9 +3,9 @@
 # prove that core/'s model arithmetic is bit-identical on all three; then identify the vehicle
 # models from profile flights, fly verified attack cases of the suite with the on-board logger,
 # diagnose each accident from the log alone and print the verdict and the report's path.
-# The motivating example (scenarios/motivating_example.txtpb) does not yet crash only with both
-# the tampered gain and the gust (scenarios/attacks/README.md); until it does, the cases flown are
-# DEMO_CASES (default: the quad whose horizontal velocity gain is tampered among nine legitimate
+# The motivating example (scenarios/motivating_example.txtpb) is flown with both causes and with
+# each alone and its outcomes printed; it does not yet crash only with both the tampered gain and
+# the gust (its header), so the cases diagnosed are DEMO_CASES (default: the quad whose horizontal velocity gain is tampered among nine legitimate
 # updates, the rover whose L1 period is, the rover's defective blocked check - all three the
 # what-if search over events and thresholds - and the quad's split-second gyro spoof - the
 # spoofing analysis along the SCG). Last, the whole attack suite (scenarios/attacks/) runs
@@ -33,6 +33,13 @@ if [ ! -f "$OUT/models/quad.model" ] || [ ! -f "$OUT/models/rover.model" ]; then
   echo "== system identification: profile flights -> $OUT/models/{quad,rover}.model"
   scripts/make_models.sh "$RVPLAYER" "$OUT/models" > "$OUT.models.log" 2>&1 || { cat "$OUT.models.log"; exit 1; }
 fi
+echo
+echo "== the motivating example (scenarios/motivating_example.txtpb): flown with both causes, then each alone"
+ME=scenarios/motivating_example.txtpb
+"$RVPLAYER" fly "$ME" --model "$OUT/models/quad.model" --quiet --out "$OUT/motivating_example"
+printf 'without the tampered update: '; "$RVPLAYER" fly "$ME" --quiet --disable-event 1 --out "$OUT/motivating_example_untampered"
+printf 'without the gust:            '; "$RVPLAYER" fly "$ME" --quiet --disable-gust 0 --out "$OUT/motivating_example_calm"
+echo "(open: the gust alone already decides this flight, so it is not yet the paper's 'only with both'; scenario header)"
 for CASE in $CASES; do
   SCENARIO=scenarios/attacks/$CASE.txtpb
   case "$CASE" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac
