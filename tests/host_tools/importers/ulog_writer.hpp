@@ -40,7 +40,7 @@ class UlogWriter {
  public:
   explicit UlogWriter(uint64_t start_us = 0, uint8_t version = 1) {
     const uint8_t magic[7] = {'U', 'L', 'o', 'g', 0x01, 0x12, 0x35};
-    bytes.insert(bytes.end(), magic, magic + 7);
+    bytes.assign(magic, magic + 7);
     bytes.push_back(version);
     UlogPayload p;
     p.u64(start_us);

@@ -1,0 +1,400 @@
+// import_px4 (see px4_import.hpp): the tick grid, the sensors, the estimate and the commands; the
+// events are px4_events.cpp's.
+#include "host_tools/importers/px4_import.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "host_tools/importers/px4_events.hpp"
+#include "host_tools/importers/px4_geo_origin.hpp"
+#include "host_tools/importers/px4_series.hpp"
+
+namespace rvp::importers {
+namespace {
+
+constexpr int kDownwardFacing = 25;  // distance_sensor.orientation ROTATION_DOWNWARD_FACING
+
+std::string hz(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f Hz", v);
+  return buf;
+}
+
+float f32(double v) { return std::isfinite(v) ? static_cast<float>(v) : 0.0f; }
+
+struct Streams {
+  TopicSeries imu, gps, baro, mag, range, lpos, att, rates, motors, outputs, servos;
+};
+
+Streams find_streams(const UlogFile& log) {
+  Streams s;
+  s.imu = TopicSeries(log.topic("sensor_combined"));
+  const UlogTopic* gps = log.topic("vehicle_gps_position");
+  s.gps = TopicSeries(gps != nullptr ? gps : log.topic("sensor_gps"));
+  s.baro = TopicSeries(log.topic("vehicle_air_data"));
+  s.mag = TopicSeries(log.topic("vehicle_magnetometer"));
+  s.range = TopicSeries(log.topic("distance_sensor"));
+  s.lpos = TopicSeries(log.topic("vehicle_local_position"));
+  s.att = TopicSeries(log.topic("vehicle_attitude"));
+  s.rates = TopicSeries(log.topic("vehicle_angular_velocity"));
+  s.motors = TopicSeries(log.topic("actuator_motors"));
+  s.outputs = TopicSeries(log.topic("actuator_outputs"));
+  s.servos = TopicSeries(log.topic("actuator_servos"));
+  return s;
+}
+
+// GPS position columns: PX4 <= 1.13 int32 1e-7 deg / mm, >= 1.14 float64 deg / m.
+struct GpsColumns {
+  int lat, lon, alt, vn, ve, vd, sats, fix, eph;
+  double deg_scale, alt_scale;
+  explicit GpsColumns(const TopicSeries& s) {
+    const bool legacy = s.col("lat") >= 0;
+    lat = s.col(legacy ? "lat" : "latitude_deg");
+    lon = s.col(legacy ? "lon" : "longitude_deg");
+    alt = s.col(legacy ? "alt" : "altitude_msl_m");
+    deg_scale = legacy ? 1e-7 : 1.0;
+    alt_scale = legacy ? 1e-3 : 1.0;
+    vn = s.col("vel_n_m_s");
+    ve = s.col("vel_e_m_s");
+    vd = s.col("vel_d_m_s");
+    sats = s.col("satellites_used");
+    fix = s.col("fix_type");
+    eph = s.col("eph");
+  }
+};
+
+GeoOrigin find_origin(const Streams& s) {
+  GeoOrigin o;
+  const int rlat = s.lpos.col("ref_lat"), rlon = s.lpos.col("ref_lon"), ralt = s.lpos.col("ref_alt"),
+            global = s.lpos.col("xy_global");
+  for (size_t i = 0; i < s.lpos.size() && rlat >= 0 && global >= 0; ++i) {
+    if (s.lpos.at(i, global) > 0.5 && std::isfinite(s.lpos.at(i, rlat))) {
+      o = GeoOrigin{true, s.lpos.at(i, rlat), s.lpos.at(i, rlon), ralt >= 0 ? s.lpos.at(i, ralt) : 0.0,
+                    "vehicle_local_position reference"};
+      return o;
+    }
+  }
+  const GpsColumns c(s.gps);
+  for (size_t i = 0; i < s.gps.size(); ++i) {
+    if (s.gps.at(i, c.fix) >= 3.0) {
+      return GeoOrigin{true, s.gps.at(i, c.lat) * c.deg_scale, s.gps.at(i, c.lon) * c.deg_scale,
+                       s.gps.at(i, c.alt) * c.alt_scale, "first 3-D GPS fix"};
+    }
+  }
+  return o;
+}
+
+// The estimate's position and velocity at t: linear interpolation between the samples around it.
+void interpolate_lpos(const TopicSeries& s, const HoldCursor& c, uint64_t t_us, rvp::core::VehicleState* out) {
+  static const char* kCols[6] = {"x", "y", "z", "vx", "vy", "vz"};
+  if (!s.present()) return;
+  const size_t i1 = std::min(c.count(), s.size() - 1);
+  const size_t i0 = c.any() ? c.latest() : 0;
+  const double span = static_cast<double>(s.t_us(i1)) - static_cast<double>(s.t_us(i0));
+  const double w = span > 0.0 ? (static_cast<double>(t_us) - static_cast<double>(s.t_us(i0))) / span : 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const int col = s.col(kCols[k]);
+    const double v = s.at(i0, col) + std::clamp(w, 0.0, 1.0) * (s.at(i1, col) - s.at(i0, col));
+    (k < 3 ? out->pos_ned_m[k] : out->vel_ned_mps[k - 3]) = f32(v);
+  }
+}
+
+// ZYX Euler angles of the body-to-NED quaternion (w, x, y, z), interpolated by normalised lerp.
+void interpolate_attitude(const TopicSeries& s, const HoldCursor& c, uint64_t t_us, rvp::core::VehicleState* out) {
+  if (!s.present()) return;
+  const size_t i1 = std::min(c.count(), s.size() - 1);
+  const size_t i0 = c.any() ? c.latest() : 0;
+  const double span = static_cast<double>(s.t_us(i1)) - static_cast<double>(s.t_us(i0));
+  const double w = std::clamp(span > 0.0 ? (static_cast<double>(t_us) - static_cast<double>(s.t_us(i0))) / span : 0.0, 0.0, 1.0);
+  double q0[4], q1[4], dot = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const int col = s.col("q[" + std::to_string(k) + "]");
+    q0[k] = s.at(i0, col);
+    q1[k] = s.at(i1, col);
+    dot += q0[k] * q1[k];
+  }
+  double q[4], norm = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    q[k] = (1.0 - w) * q0[k] + w * (dot < 0.0 ? -q1[k] : q1[k]);  // q and -q are one attitude
+    norm += q[k] * q[k];
+  }
+  if (!(norm > 0.0)) return;
+  norm = std::sqrt(norm);
+  const double qw = q[0] / norm, qx = q[1] / norm, qy = q[2] / norm, qz = q[3] / norm;
+  out->euler_rad[0] = f32(std::atan2(2.0 * (qw * qx + qy * qz), 1.0 - 2.0 * (qx * qx + qy * qy)));
+  out->euler_rad[1] = f32(std::asin(std::clamp(2.0 * (qw * qy - qz * qx), -1.0, 1.0)));
+  out->euler_rad[2] = f32(std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz)));
+}
+
+// PWM normalisation of actuator_outputs channel i (0-based): the vehicle's PWM_MAIN_MIN/MAX.
+struct PwmRange {
+  double min_us[4], max_us[4];
+  bool assumed = false;
+};
+
+PwmRange pwm_range(const UlogFile& log) {
+  PwmRange r{};
+  auto param = [&log](const std::string& n, double* out) {
+    const auto it = log.initial_params.find(n);
+    if (it == log.initial_params.end()) return false;
+    *out = it->second;
+    return true;
+  };
+  for (int i = 0; i < 4; ++i) {
+    const std::string ch = std::to_string(i + 1);
+    const bool lo = param("PWM_MAIN_MIN" + ch, &r.min_us[i]) || param("PWM_MAIN_MIN", &r.min_us[i]);
+    const bool hi = param("PWM_MAIN_MAX" + ch, &r.max_us[i]) || param("PWM_MAIN_MAX", &r.max_us[i]);
+    if (!lo) r.min_us[i] = 1000.0;
+    if (!hi) r.max_us[i] = 2000.0;
+    if (!lo || !hi || !(r.max_us[i] > r.min_us[i])) {
+      r.assumed = true;
+      r.min_us[i] = 1000.0;
+      r.max_us[i] = 2000.0;
+    }
+  }
+  return r;
+}
+
+class TickBuilder {
+ public:
+  TickBuilder(const UlogFile& log, const Streams& s, const GeoOrigin& origin, ImportedVehicle vehicle)
+      : s_(s), origin_(origin), gps_(s.gps), pwm_(pwm_range(log)), quad_(vehicle == ImportedVehicle::kQuad) {}
+
+  bool pwm_assumed() const { return pwm_.assumed; }
+
+  ImportedTick build(uint64_t t_us) {
+    ImportedTick t{};
+    t.frame.t_us = t_us;
+    imu(t_us, &t.frame);
+    gps(t_us, &t.frame);
+    baro(t_us, &t.frame);
+    mag(t_us, &t.frame);
+    range(t_us, &t.frame);
+    estimate(t_us, t.frame, &t.estimate);
+    command(t_us, &t.command);
+    last_ = t;
+    return t;
+  }
+
+ private:
+  void imu(uint64_t t_us, rvp::core::SensorFrame* f) {
+    imu_c_.advance(s_.imu, t_us);
+    if (!imu_c_.any()) return;
+    for (int k = 0; k < 3; ++k) {
+      f->imu.gyro_body_radps[k] = f32(s_.imu.at(imu_c_.latest(), s_.imu.col("gyro_rad[" + std::to_string(k) + "]")));
+      f->imu.accel_body_mps2[k] =
+          f32(s_.imu.at(imu_c_.latest(), s_.imu.col("accelerometer_m_s2[" + std::to_string(k) + "]")));
+    }
+  }
+
+  void gps(uint64_t t_us, rvp::core::SensorFrame* f) {
+    f->gps = last_.frame.gps;
+    f->gps.fresh = gps_c_.advance(s_.gps, t_us);
+    if (!f->gps.fresh) return;
+    const size_t i = gps_c_.latest();
+    f->gps.has_fix = s_.gps.at(i, gps_.fix) >= 3.0 && origin_.valid;
+    const double sats = s_.gps.at(i, gps_.sats);
+    f->gps.num_sats = static_cast<uint8_t>(std::isfinite(sats) ? std::clamp(sats, 0.0, 255.0) : 0.0);
+    f->gps.hacc_m = f32(s_.gps.at(i, gps_.eph));
+    if (origin_.valid) {
+      double ned[3];
+      origin_.ned(s_.gps.at(i, gps_.lat) * gps_.deg_scale, s_.gps.at(i, gps_.lon) * gps_.deg_scale,
+                  s_.gps.at(i, gps_.alt) * gps_.alt_scale, ned);
+      for (int k = 0; k < 3; ++k) f->gps.pos_ned_m[k] = f32(ned[k]);
+    }
+    f->gps.vel_ned_mps[0] = f32(s_.gps.at(i, gps_.vn));
+    f->gps.vel_ned_mps[1] = f32(s_.gps.at(i, gps_.ve));
+    f->gps.vel_ned_mps[2] = f32(s_.gps.at(i, gps_.vd));
+  }
+
+  void baro(uint64_t t_us, rvp::core::SensorFrame* f) {
+    f->baro = last_.frame.baro;
+    f->baro.fresh = baro_c_.advance(s_.baro, t_us);
+    if (!f->baro.fresh) return;
+    const double alt = s_.baro.at(baro_c_.latest(), s_.baro.col("baro_alt_meter"));
+    if (!baro_zeroed_) {
+      // The barometer's altitude is AMSL by the standard atmosphere, off by the day's pressure:
+      // zero it where the estimate says the vehicle is (or at its first reading).
+      rvp::core::VehicleState e{};
+      HoldCursor c;
+      c.advance(s_.lpos, t_us);
+      interpolate_lpos(s_.lpos, c, t_us, &e);
+      baro_zero_m_ = alt + static_cast<double>(e.pos_ned_m[2]);
+      baro_zeroed_ = true;
+    }
+    f->baro.alt_m = f32(alt - baro_zero_m_);
+  }
+
+  void mag(uint64_t t_us, rvp::core::SensorFrame* f) {
+    f->mag = last_.frame.mag;
+    f->mag.fresh = mag_c_.advance(s_.mag, t_us);
+    if (!f->mag.fresh) return;
+    for (int k = 0; k < 3; ++k) {
+      f->mag.field_body_ga[k] = f32(s_.mag.at(mag_c_.latest(), s_.mag.col("magnetometer_ga[" + std::to_string(k) + "]")));
+    }
+  }
+
+  void range(uint64_t t_us, rvp::core::SensorFrame* f) {
+    f->range = last_.frame.range;
+    f->range.fresh = false;
+    if (!range_c_.advance(s_.range, t_us)) return;
+    const size_t i = range_c_.latest();
+    const int orient = s_.range.col("orientation");
+    if (orient >= 0 && std::lround(s_.range.at(i, orient)) != kDownwardFacing) return;  // not ours: along body z only
+    const double d = s_.range.at(i, s_.range.col("current_distance"));
+    const double lo = s_.range.at(i, s_.range.col("min_distance")), hi = s_.range.at(i, s_.range.col("max_distance"));
+    const double quality = s_.range.at(i, s_.range.col("signal_quality"));
+    f->range.fresh = true;
+    f->range.dist_m = f32(d);
+    f->range.healthy = std::isfinite(d) && !(d < lo) && !(d > hi) && !(std::fabs(quality) < 0.5);  // 0 = invalid, -1 = unknown
+  }
+
+  void estimate(uint64_t t_us, const rvp::core::SensorFrame& f, rvp::core::VehicleState* e) {
+    lpos_c_.advance(s_.lpos, t_us);
+    att_c_.advance(s_.att, t_us);
+    rates_c_.advance(s_.rates, t_us);
+    interpolate_lpos(s_.lpos, lpos_c_, t_us, e);
+    interpolate_attitude(s_.att, att_c_, t_us, e);
+    for (int k = 0; k < 3; ++k) {
+      e->rates_body_radps[k] = rates_c_.any()
+                                   ? f32(s_.rates.at(rates_c_.latest(), s_.rates.col("xyz[" + std::to_string(k) + "]")))
+                                   : f.imu.gyro_body_radps[k];
+    }
+    if (!quad_) {  // the rover's state vector: x, y, yaw, vx, vy, yaw rate (vehicle_state.hpp)
+      e->pos_ned_m[2] = e->vel_ned_mps[2] = 0.0f;
+      e->euler_rad[0] = e->euler_rad[1] = 0.0f;
+      e->rates_body_radps[0] = e->rates_body_radps[1] = 0.0f;
+    }
+  }
+
+  double pwm_normalised(size_t i, int ch, bool centred) const {
+    const double pwm = s_.outputs.at(i, s_.outputs.col("output[" + std::to_string(ch) + "]"));
+    const double u = (pwm - pwm_.min_us[ch]) / (pwm_.max_us[ch] - pwm_.min_us[ch]);
+    return centred ? std::clamp(2.0 * u - 1.0, -1.0, 1.0) : std::clamp(u, 0.0, 1.0);
+  }
+
+  void command(uint64_t t_us, rvp::core::ActuatorCommand* c) {
+    motors_c_.advance(s_.motors, t_us);
+    outputs_c_.advance(s_.outputs, t_us);
+    servos_c_.advance(s_.servos, t_us);
+    if (quad_) {
+      for (int k = 0; k < 4; ++k) {  // PX4's and ArduPilot's quad-X motor order are the same
+        if (motors_c_.any()) {
+          c->motor[k] = std::clamp(f32(s_.motors.at(motors_c_.latest(), s_.motors.col("control[" + std::to_string(k) + "]"))), 0.0f, 1.0f);
+        } else if (outputs_c_.any()) {
+          c->motor[k] = f32(pwm_normalised(outputs_c_.latest(), k, false));
+        }
+      }
+      return;
+    }
+    if (motors_c_.any()) c->motor[0] = std::clamp(f32(s_.motors.at(motors_c_.latest(), s_.motors.col("control[0]"))), -1.0f, 1.0f);
+    if (servos_c_.any()) c->motor[1] = std::clamp(f32(s_.servos.at(servos_c_.latest(), s_.servos.col("control[0]"))), -1.0f, 1.0f);
+    if (!s_.motors.present() && outputs_c_.any()) c->motor[0] = f32(pwm_normalised(outputs_c_.latest(), 2, true));
+    if (!s_.servos.present() && outputs_c_.any()) c->motor[1] = f32(pwm_normalised(outputs_c_.latest(), 0, true));
+  }
+
+  const Streams& s_;
+  const GeoOrigin& origin_;
+  const GpsColumns gps_;
+  const PwmRange pwm_;
+  const bool quad_;
+  HoldCursor imu_c_, gps_c_, baro_c_, mag_c_, range_c_, lpos_c_, att_c_, rates_c_, motors_c_, outputs_c_, servos_c_;
+  ImportedTick last_{};
+  bool baro_zeroed_ = false;
+  double baro_zero_m_ = 0.0;
+};
+
+void warn_streams(const Streams& s, const UlogFile& log, bool quad, bool pwm_assumed, double rate_hz,
+                  ImportedFlight* f) {
+  const double imu_hz = s.imu.median_rate_hz();
+  if (std::fabs(imu_hz - rate_hz) > 0.05 * rate_hz) {
+    f->warnings.push_back("sensor_combined logged at " + hz(imu_hz) + ", held (zero-order) onto the " + hz(rate_hz) +
+                          " control-loop grid");
+  }
+  auto missing = [f](const TopicSeries& t, const std::string& name, const std::string& what) {
+    if (!t.present()) f->warnings.push_back("no " + name + ": " + what);
+  };
+  missing(s.gps, "vehicle_gps_position / sensor_gps", "no GPS readings");
+  missing(s.baro, "vehicle_air_data", "no barometer readings");
+  missing(s.mag, "vehicle_magnetometer", "no compass readings");
+  missing(s.lpos, "vehicle_local_position", "the estimate has no position or velocity");
+  missing(s.att, "vehicle_attitude", "the estimate has no attitude");
+  if (!s.motors.present() && !s.outputs.present()) f->warnings.push_back("no actuator_motors or actuator_outputs: commands are 0");
+  if (!s.motors.present() && s.outputs.present()) {
+    f->warnings.push_back(std::string("commands from actuator_outputs PWM") +
+                          (quad ? " (outputs 1-4 = motors 1-4)" : " (rover: output 1 steering, output 3 throttle, about their middle)") +
+                          (pwm_assumed ? ", normalised with an assumed 1000..2000 us (no PWM_MAIN_MIN/MAX in the log)"
+                                       : ", normalised with PWM_MAIN_MIN/MAX"));
+  }
+  if (!quad && s.motors.present() && !s.servos.present()) f->warnings.push_back("no actuator_servos: rover steering is 0");
+  (void)log;
+}
+
+void warn_unused_topics(const UlogFile& log, const Streams& s, ImportedFlight* f) {
+  const std::set<std::string>& used = px4_imported_topics();
+  const std::string gps_used = s.gps.present() ? s.gps.name() : "";
+  for (const UlogTopic& t : log.topics) {
+    const bool mapped = used.count(t.name) != 0 && t.multi_id == 0 &&
+                        !(t.name == "sensor_gps" && gps_used == "vehicle_gps_position");
+    if (mapped) continue;
+    f->warnings.push_back("topic " + t.name + (t.multi_id != 0 ? " instance " + std::to_string(t.multi_id) : "") +
+                          ": " + std::to_string(t.messages) + " messages not imported");
+  }
+}
+
+void warn_reader_findings(const UlogFile& log, ImportedFlight* f) {
+  const UlogStats& st = log.stats;
+  if (st.truncated_at >= 0) f->warnings.push_back("the log ends in a torn message at byte " + std::to_string(st.truncated_at));
+  for (uint64_t off : st.resync_offsets) f->warnings.push_back("corrupt message at byte " + std::to_string(off) + ": read on after the next sync message");
+  if (st.unread_from >= 0) f->warnings.push_back("corrupt from byte " + std::to_string(st.unread_from) + " with no sync message after: the rest is unread");
+  for (const auto& [type, n] : st.unknown_types) {
+    f->warnings.push_back(std::to_string(n) + " messages of unknown type '" + std::string(1, static_cast<char>(type)) + "' skipped");
+  }
+  if (st.data_unknown_msg_id > 0) f->warnings.push_back(std::to_string(st.data_unknown_msg_id) + " data messages of a topic never added skipped");
+  if (st.bad_formats > 0) f->warnings.push_back(std::to_string(st.bad_formats) + " format definitions unreadable (their topics are not decoded)");
+  uint64_t lost_ms = 0;
+  for (const UlogDropout& d : log.dropouts) lost_ms += d.duration_ms;
+  if (!log.dropouts.empty()) {
+    f->warnings.push_back(std::to_string(log.dropouts.size()) + " logging dropouts, " + std::to_string(lost_ms) +
+                          " ms in all: readings held across them");
+  }
+}
+
+}  // namespace
+
+const std::set<std::string>& px4_imported_topics() {
+  static const std::set<std::string> topics = {
+      "sensor_combined", "vehicle_gps_position", "sensor_gps", "vehicle_air_data", "vehicle_magnetometer",
+      "distance_sensor", "vehicle_local_position", "vehicle_attitude", "vehicle_angular_velocity", "actuator_motors",
+      "actuator_outputs", "actuator_servos", "vehicle_status", "navigator_mission_item", "mission_result"};
+  return topics;
+}
+
+ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
+  ImportedFlight f;
+  f.source = log.path;
+  f.vehicle = opt.vehicle;
+  f.loop_rate_hz = opt.vehicle == ImportedVehicle::kQuad ? 400.0 : 50.0;
+  const Streams s = find_streams(log);
+  if (!s.imu.present()) {
+    throw UlogError(log.path + ": no sensor_combined samples (expected the IMU topic every PX4 flight log has)");
+  }
+  const GeoOrigin origin = find_origin(s);
+  const uint64_t dt_us = static_cast<uint64_t>(1e6 / f.loop_rate_hz + 0.5);
+  TickBuilder builder(log, s, origin, opt.vehicle);
+  for (uint64_t t = s.imu.t_us(0); t <= s.imu.t_us(s.imu.size() - 1); t += dt_us) f.ticks.push_back(builder.build(t));
+  f.warnings.push_back(std::string("local NED origin: ") + origin.source);
+  warn_streams(s, log, opt.vehicle == ImportedVehicle::kQuad, builder.pwm_assumed(), f.loop_rate_hz, &f);
+  warn_reader_findings(log, &f);
+  const Px4EventContext ctx{f.ticks.front().frame.t_us, origin};
+  import_px4_params(log, ctx, &f);
+  import_px4_status(log, &f);
+  import_px4_mission(log, ctx, &f);
+  std::stable_sort(f.events.begin(), f.events.end(),
+                   [](const rvp::core::Event& a, const rvp::core::Event& b) { return a.t_us < b.t_us; });
+  warn_unused_topics(log, s, &f);
+  return f;
+}
+
+}  // namespace rvp::importers

@@ -1,0 +1,52 @@
+// TopicSeries: one logged PX4 topic instance as a time series for resampling: its samples in time
+// order (samples without a timestamp dropped), columns by name, and a forward-only cursor that
+// says which sample is the latest at a tick and whether it is new since the last tick. Host only.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "host_tools/importers/ulog_reader.hpp"
+
+namespace rvp::importers {
+
+class TopicSeries {
+ public:
+  TopicSeries() = default;
+  explicit TopicSeries(const UlogTopic* topic);
+
+  bool present() const { return topic_ != nullptr && !order_.empty(); }
+  size_t size() const { return order_.size(); }
+  uint64_t t_us(size_t i) const { return topic_->samples[order_[i]].t_us; }
+  int col(const std::string& leaf) const { return topic_ == nullptr ? -1 : topic_->column(leaf); }
+  // Value of column `c` in sample i; NaN if c < 0.
+  double at(size_t i, int c) const;
+  const std::string& name() const { return name_; }
+  // Median sample rate (0 with fewer than 2 samples): the rate the log was written at.
+  double median_rate_hz() const;
+
+ private:
+  const UlogTopic* topic_ = nullptr;
+  std::string name_;
+  std::vector<size_t> order_;  // indices into topic_->samples, by time (stable)
+};
+
+// Zero-order hold over a TopicSeries at increasing tick times.
+class HoldCursor {
+ public:
+  // Moves to `t_us`; true if a sample newer than at the previous call arrived.
+  bool advance(const TopicSeries& s, uint64_t t_us) {
+    const size_t before = n_;
+    while (n_ < s.size() && s.t_us(n_) <= t_us) ++n_;
+    return n_ > before;
+  }
+  bool any() const { return n_ > 0; }
+  size_t latest() const { return n_ - 1; }  // only when any()
+  size_t count() const { return n_; }       // samples at or before the current time
+
+ private:
+  size_t n_ = 0;
+};
+
+}  // namespace rvp::importers

@@ -1,0 +1,341 @@
+// The PX4 importer end to end and piece by piece:
+//   - a field-simulator flight (scenarios/quad_square.txtpb) written as a PX4 ULog
+//     (ulog_flight_fixture.hpp) imports back onto the same 400 Hz ticks: sensors exact or to
+//     float precision, the estimate within its resampling error (50 Hz position, 100 Hz
+//     attitude), the autopilot's mode, arming and mission events at their times;
+//   - write_onboard_log's onboard.rvlog of it decodes (host_tools/logfile) with the same events;
+//   - parameters map by name with their unit conversion and old values, the rest is listed;
+//   - a slow IMU is held and warned, PWM outputs are normalised, unmapped modes and topics are
+//     warned, a log without IMU is refused.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "host_tools/importers/imported_flight.hpp"
+#include "host_tools/importers/px4_import.hpp"
+#include "host_tools/importers/px4_param_map.hpp"
+#include "host_tools/importers/ulog_reader.hpp"
+#include "host_tools/logfile/log_file.hpp"
+#include "tests/core/logger/model_trajectory.hpp"
+#include "tests/host_tools/importers/ulog_flight_fixture.hpp"
+
+namespace rvp::importers {
+namespace {
+
+using core::Event;
+using core::EventKind;
+using test::FlightUlogWriter;
+using test::UlogPayload;
+using test::UlogWriter;
+
+const test::RecordingTap& square_flight() {
+  static const test::RecordingTap flight =
+      test::fly_recorded(std::string(RVP_SCENARIO_DIR) + "/quad_square.txtpb");
+  return flight;
+}
+
+const ImportedFlight& imported_square() {
+  static const ImportedFlight f = [] {
+    const UlogFile log = parse_ulog(test::flight_to_ulog(square_flight()), "square.ulg");
+    return import_px4(log, Px4ImportOptions{});
+  }();
+  return f;
+}
+
+bool has_warning(const ImportedFlight& f, const std::string& part) {
+  return std::any_of(f.warnings.begin(), f.warnings.end(),
+                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
+}
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+std::vector<Event> of_kinds(const std::vector<Event>& all, std::initializer_list<EventKind> kinds) {
+  std::vector<Event> out;
+  for (const Event& e : all) {
+    if (std::find(kinds.begin(), kinds.end(), e.kind) != kinds.end()) out.push_back(e);
+  }
+  return out;
+}
+
+TEST(Px4Import, AFieldsimFlightImportsOntoItsOwnTicks) {
+  const auto& orig = square_flight().ticks;
+  const ImportedFlight& f = imported_square();
+  ASSERT_GT(orig.size(), 20000u);
+  ASSERT_EQ(f.ticks.size(), orig.size());
+  double pos_err = 0, vel_err = 0, ang_err = 0, baro_err = 0, gps_err = 0, pos_sq = 0, vel_sq = 0;
+  for (size_t k = 0; k < orig.size(); ++k) {
+    const test::RecordedTick& o = orig[k];
+    const ImportedTick& t = f.ticks[k];
+    ASSERT_EQ(t.frame.t_us, FlightUlogWriter::kBootUs + o.frame.t_us) << k;
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(t.frame.imu.gyro_body_radps[i], o.frame.imu.gyro_body_radps[i]) << k;
+      ASSERT_EQ(t.frame.imu.accel_body_mps2[i], o.frame.imu.accel_body_mps2[i]) << k;
+      pos_sq += std::pow(t.estimate.pos_ned_m[i] - o.estimate.pos_ned_m[i], 2.0);
+      vel_sq += std::pow(t.estimate.vel_ned_mps[i] - o.estimate.vel_ned_mps[i], 2.0);
+      pos_err = std::max(pos_err, double(std::fabs(t.estimate.pos_ned_m[i] - o.estimate.pos_ned_m[i])));
+      vel_err = std::max(vel_err, double(std::fabs(t.estimate.vel_ned_mps[i] - o.estimate.vel_ned_mps[i])));
+      ang_err = std::max(ang_err, std::fabs(wrap_pi(t.estimate.euler_rad[i] - o.estimate.euler_rad[i])));
+      ASSERT_EQ(t.estimate.rates_body_radps[i], o.frame.imu.gyro_body_radps[i]) << k;  // no angular-velocity topic
+    }
+    for (int m = 0; m < 4; ++m) ASSERT_EQ(t.command.motor[m], o.cmd.motor[m]) << k;
+    ASSERT_EQ(t.frame.gps.fresh, o.frame.gps.fresh) << k;
+    ASSERT_EQ(t.frame.baro.fresh, o.frame.baro.fresh) << k;
+    ASSERT_EQ(t.frame.mag.fresh, o.frame.mag.fresh) << k;
+    if (o.frame.gps.fresh) {
+      EXPECT_EQ(t.frame.gps.has_fix, o.frame.gps.has_fix) << k;
+      EXPECT_EQ(t.frame.gps.num_sats, o.frame.gps.num_sats) << k;
+      for (int i = 0; i < 3; ++i) {
+        gps_err = std::max(gps_err, double(std::fabs(t.frame.gps.pos_ned_m[i] - o.frame.gps.pos_ned_m[i])));
+        EXPECT_EQ(t.frame.gps.vel_ned_mps[i], o.frame.gps.vel_ned_mps[i]) << k;
+      }
+    }
+    if (o.frame.baro.fresh) baro_err = std::max(baro_err, double(std::fabs(t.frame.baro.alt_m - o.frame.baro.alt_m)));
+    if (o.frame.mag.fresh) {
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(t.frame.mag.field_body_ga[i], o.frame.mag.field_body_ga[i]) << k;
+    }
+  }
+  // Flat-earth round trip of double lat/lon: float precision of the metres.
+  EXPECT_LT(gps_err, 1e-3);
+  // Resampling: position and velocity logged at 50 Hz, attitude at 100 Hz, interpolated to 400 Hz.
+  // The estimate steps where a GPS reading is fused (5 Hz); a 50 Hz log cannot say where in its
+  // 20 ms the step was, so the worst tick is off by up to a step, the typical one by far less.
+  const double n = 3.0 * static_cast<double>(orig.size());
+  printf("estimate resampling error: position rms %.4f max %.3f m, velocity rms %.4f max %.3f m/s, attitude max %.4f rad\n",
+         std::sqrt(pos_sq / n), pos_err, std::sqrt(vel_sq / n), vel_err, ang_err);
+  EXPECT_LT(std::sqrt(pos_sq / n), 0.01);
+  EXPECT_LT(pos_err, 0.3);
+  EXPECT_LT(std::sqrt(vel_sq / n), 0.02);
+  EXPECT_LT(vel_err, 0.3);
+  EXPECT_LT(ang_err, 0.01);
+  // The barometer is zeroed on the estimate at its first reading: off by the estimate's error then.
+  EXPECT_LT(baro_err, 0.5);
+  EXPECT_TRUE(has_warning(f, "local NED origin: vehicle_local_position reference"));
+}
+
+TEST(Px4Import, TheFlightsModeArmingAndMissionEventsComeBackAtTheirTimes) {
+  const ImportedFlight& f = imported_square();
+  const std::vector<Event> want = of_kinds(square_flight().events, {EventKind::kModeChange, EventKind::kArm});
+  const std::vector<Event> got = of_kinds(f.events, {EventKind::kModeChange, EventKind::kArm});
+  ASSERT_GE(want.size(), 3u);  // AUTO, arm, disarm at least
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(got[i].kind, want[i].kind) << i;
+    EXPECT_EQ(got[i].t_us, want[i].t_us + FlightUlogWriter::kBootUs) << i;
+    if (want[i].kind == EventKind::kModeChange) {
+      EXPECT_EQ(got[i].mode_change.new_mode, want[i].mode_change.new_mode) << i;
+    } else {
+      EXPECT_EQ(got[i].arm.armed, want[i].arm.armed) << i;
+    }
+  }
+  const std::vector<Event> items_want = of_kinds(square_flight().events, {EventKind::kMissionItem});
+  const std::vector<Event> items_got = of_kinds(f.events, {EventKind::kMissionItem});
+  ASSERT_EQ(items_got.size(), items_want.size());
+  for (size_t i = 0; i < items_want.size(); ++i) {
+    const core::MissionItemEvent& a = items_got[i].mission;
+    const core::MissionItemEvent& b = items_want[i].mission;
+    EXPECT_EQ(items_got[i].t_us, f.ticks.front().frame.t_us);
+    EXPECT_EQ(a.seq, b.seq);
+    EXPECT_EQ(a.count, b.count);
+    EXPECT_EQ(a.cmd, b.cmd);
+    // navigator_mission_item's latitude/longitude are float32 degrees: ~0.4 m at 47 deg.
+    EXPECT_NEAR(a.x_m, b.x_m, 0.6) << i;
+    EXPECT_NEAR(a.y_m, b.y_m, 0.6) << i;
+    EXPECT_NEAR(a.z_m, b.z_m, 1e-4) << i;
+  }
+  std::vector<Event> cur_want;
+  for (const Event& e : of_kinds(square_flight().events, {EventKind::kMissionCurrent})) {
+    if (e.mission.seq < items_want.size()) cur_want.push_back(e);
+  }
+  const std::vector<Event> cur_got = of_kinds(f.events, {EventKind::kMissionCurrent});
+  ASSERT_EQ(cur_got.size(), cur_want.size());
+  for (size_t i = 0; i < cur_want.size(); ++i) {
+    EXPECT_EQ(cur_got[i].mission.seq, cur_want[i].mission.seq);
+    EXPECT_EQ(cur_got[i].t_us, cur_want[i].t_us + FlightUlogWriter::kBootUs);
+  }
+  // The fixture's initial parameters: PX4's MPC_XY_VEL_P_ACC default differs from ours.
+  const std::vector<Event> sets = of_kinds(f.events, {EventKind::kParamSet});
+  ASSERT_EQ(sets.size(), 1u);
+  EXPECT_STREQ(sets[0].param_set.name, "PSC_VELXY_P");
+  EXPECT_FLOAT_EQ(sets[0].param_set.old_value, 2.0f);
+  EXPECT_FLOAT_EQ(sets[0].param_set.new_value, 1.8f);
+  EXPECT_NE(std::find(f.unmapped_params.begin(), f.unmapped_params.end(), "SYS_AUTOSTART=4001 initial"),
+            f.unmapped_params.end());
+}
+
+TEST(Px4Import, TheOnboardLogOfAnImportedFlightDecodesWithItsEvents) {
+  const ImportedFlight& f = imported_square();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rvp_ulog_import_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "onboard.rvlog").string();
+  write_onboard_log(f, test::synthetic_quad_model(), path);
+  const logfile::LogFile log = logfile::load_log(path);
+  EXPECT_EQ(log.stats.undecodable, 0u);
+  std::vector<const proto::LogEvent*> events;
+  uint64_t states = 0;
+  for (const logfile::LogEntry& e : log.records) {
+    if (e.record.has_event()) events.push_back(&e.record.event());
+    states += e.record.has_state() ? 1u : 0u;
+  }
+  EXPECT_GT(states, 10u);
+  ASSERT_EQ(events.size(), f.events.size());
+  for (size_t i = 0; i < events.size(); ++i) {
+    const Event& want = f.events[i];
+    EXPECT_EQ(events[i]->t_us(), want.t_us) << i;
+    switch (want.kind) {
+      case EventKind::kParamSet:
+        ASSERT_TRUE(events[i]->has_param_set()) << i;
+        EXPECT_EQ(events[i]->param_set().name(), want.param_set.name);
+        EXPECT_EQ(events[i]->param_set().new_value(), want.param_set.new_value);
+        break;
+      case EventKind::kModeChange:
+        ASSERT_TRUE(events[i]->has_mode_change()) << i;
+        break;
+      case EventKind::kArm:
+        ASSERT_TRUE(events[i]->has_arm()) << i;
+        EXPECT_EQ(events[i]->arm().armed(), want.arm.armed);
+        break;
+      case EventKind::kMissionItem:
+      case EventKind::kMissionCurrent:
+        ASSERT_TRUE(events[i]->has_mission_item()) << i;
+        EXPECT_EQ(events[i]->mission_item().seq(), want.mission.seq);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A minimal log's definitions; add_imu_samples() logs sensor_combined from t = 1 s.
+UlogWriter imu_log() {
+  UlogWriter w;
+  w.flag_bits();
+  w.format("sensor_combined:uint64_t timestamp;float[3] gyro_rad;float[3] accelerometer_m_s2;");
+  w.format("vehicle_status:uint64_t timestamp;uint8_t nav_state;uint8_t arming_state;");
+  w.format("actuator_outputs:uint64_t timestamp;uint32_t noutputs;float[16] output;");
+  w.format("cpuload:uint64_t timestamp;float load;");
+  return w;
+}
+
+void add_imu_samples(UlogWriter* w, double imu_hz, int n) {
+  w->add_logged(0, 0, "sensor_combined");
+  for (int i = 0; i < n; ++i) {
+    UlogPayload p;
+    p.u64(1000000 + static_cast<uint64_t>(std::llround(i * 1e6 / imu_hz)));
+    p.f32(static_cast<float>(i)).f32(0).f32(0).f32(0).f32(0).f32(-9.81f);
+    w->data(0, p);
+  }
+}
+
+TEST(Px4Import, ParametersMapByNameWithUnitsAndTheirOldValues) {
+  UlogWriter w = imu_log();
+  w.param_float("MPC_XY_CRUISE", 8.0f);     // m/s -> WPNAV_SPEED cm/s
+  w.param_float("MC_ROLLRATE_P", 0.135f);   // = our default: no event
+  w.param_float("EKF2_GPS_DELAY", 110.0f);  // no counterpart
+  add_imu_samples(&w, 400, 400);
+  w.param_float("MPC_XY_CRUISE", 10.0f);
+  w.param_float("MPC_TILTMAX_AIR", 35.0f);  // deg -> ANGLE_MAX cdeg
+  w.param_int("COM_RC_LOSS_T", 1);
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "params.ulg"), {});
+  const std::vector<Event> sets = of_kinds(f.events, {EventKind::kParamSet});
+  ASSERT_EQ(sets.size(), 3u);
+  EXPECT_STREQ(sets[0].param_set.name, "WPNAV_SPEED");
+  EXPECT_EQ(sets[0].t_us, 1000000u);
+  EXPECT_EQ(sets[0].param_set.old_value, 500.0f);
+  EXPECT_EQ(sets[0].param_set.new_value, 800.0f);
+  EXPECT_STREQ(sets[1].param_set.name, "WPNAV_SPEED");
+  EXPECT_EQ(sets[1].param_set.old_value, 800.0f);
+  EXPECT_EQ(sets[1].param_set.new_value, 1000.0f);
+  EXPECT_EQ(sets[1].t_us, 1000000u + 399u * 2500u);  // the last data before the change
+  EXPECT_STREQ(sets[2].param_set.name, "ANGLE_MAX");
+  EXPECT_EQ(sets[2].param_set.new_value, 3500.0f);
+  EXPECT_EQ(f.unmapped_params.size(), 2u);
+  EXPECT_EQ(f.unmapped_params[0], "EKF2_GPS_DELAY=110 initial");
+  EXPECT_EQ(f.unmapped_params[1], "COM_RC_LOSS_T=1 at 1.997 s");
+  // The rover's table: NAV_ACC_RAD is WP_RADIUS in metres there, WPNAV_RADIUS in cm for the quad.
+  EXPECT_EQ(map_px4_param("NAV_ACC_RAD", 2.5, ImportedVehicle::kRover)->name, "WP_RADIUS");
+  EXPECT_EQ(map_px4_param("NAV_ACC_RAD", 2.5, ImportedVehicle::kRover)->value, 2.5);
+  EXPECT_EQ(map_px4_param("NAV_ACC_RAD", 2.5, ImportedVehicle::kQuad)->value, 250.0);
+  EXPECT_FALSE(map_px4_param("MPC_XY_CRUISE", 5.0, ImportedVehicle::kRover).has_value());
+}
+
+TEST(Px4Import, ASlowImuIsHeldOnTheGridAndWarned) {
+  UlogWriter w = imu_log();
+  add_imu_samples(&w, 200, 100);
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "slow.ulg"), {});
+  ASSERT_EQ(f.ticks.size(), 199u);  // 1 s .. 1.495 s at 2.5 ms
+  for (size_t k = 0; k < f.ticks.size(); ++k) {
+    EXPECT_EQ(f.ticks[k].frame.imu.gyro_body_radps[0], static_cast<float>(k / 2)) << k;
+  }
+  EXPECT_TRUE(has_warning(f, "sensor_combined logged at 200.0 Hz, held (zero-order) onto the 400.0 Hz"));
+}
+
+TEST(Px4Import, PwmOutputsAreNormalisedWithTheVehiclesRange) {
+  for (const bool with_params : {true, false}) {
+    UlogWriter w = imu_log();
+    if (with_params) {
+      w.param_int("PWM_MAIN_MIN", 1100);
+      w.param_int("PWM_MAIN_MAX", 1900);
+    }
+    add_imu_samples(&w, 400, 10);
+    w.add_logged(0, 1, "actuator_outputs");
+    UlogPayload p;
+    p.u64(1000000).put<uint32_t>(4).f32(1100).f32(1500).f32(1900).f32(2000);
+    for (int i = 4; i < 16; ++i) p.f32(0);
+    w.data(1, p);
+    const ImportedFlight f = import_px4(parse_ulog(w.bytes, "pwm.ulg"), {});
+    const core::ActuatorCommand& c = f.ticks.back().command;
+    if (with_params) {
+      EXPECT_FLOAT_EQ(c.motor[0], 0.0f);
+      EXPECT_FLOAT_EQ(c.motor[1], 0.5f);
+      EXPECT_FLOAT_EQ(c.motor[2], 1.0f);
+      EXPECT_FLOAT_EQ(c.motor[3], 1.0f);  // clamped
+      EXPECT_TRUE(has_warning(f, "normalised with PWM_MAIN_MIN/MAX"));
+    } else {
+      EXPECT_FLOAT_EQ(c.motor[0], 0.1f);
+      EXPECT_FLOAT_EQ(c.motor[1], 0.5f);
+      EXPECT_TRUE(has_warning(f, "assumed 1000..2000 us"));
+    }
+  }
+}
+
+TEST(Px4Import, UnmappedModesAndTopicsAreNamedInTheWarnings) {
+  UlogWriter w = imu_log();
+  add_imu_samples(&w, 400, 400);
+  w.add_logged(0, 1, "vehicle_status");
+  w.add_logged(0, 2, "cpuload");
+  w.data(1, UlogPayload().u64(1100000).u8(3).u8(2));   // AUTO_MISSION, armed
+  w.data(1, UlogPayload().u64(1200000).u8(10).u8(2));  // ACRO: none of ours
+  w.data(1, UlogPayload().u64(1300000).u8(5).u8(1));   // AUTO_RTL, disarmed
+  w.data(2, UlogPayload().u64(1100000).f32(0.3f));
+  w.data(2, UlogPayload().u64(1200000).f32(0.3f));
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "modes.ulg"), {});
+  const std::vector<Event> ev = of_kinds(f.events, {EventKind::kModeChange, EventKind::kArm});
+  ASSERT_EQ(ev.size(), 4u);
+  EXPECT_EQ(ev[0].mode_change.new_mode, 3);  // AUTO
+  EXPECT_EQ(ev[1].kind, EventKind::kArm);
+  EXPECT_TRUE(ev[1].arm.armed);
+  EXPECT_EQ(ev[2].mode_change.old_mode, 3);
+  EXPECT_EQ(ev[2].mode_change.new_mode, 6);  // RTL
+  EXPECT_EQ(ev[3].kind, EventKind::kArm);
+  EXPECT_FALSE(ev[3].arm.armed);
+  EXPECT_TRUE(has_warning(f, "PX4 mode ACRO has no mode of ours"));
+  EXPECT_TRUE(has_warning(f, "topic cpuload: 2 messages not imported"));
+  EXPECT_TRUE(has_warning(f, "no mission_result or navigator_mission_item"));
+}
+
+TEST(Px4Import, ALogWithoutImuIsRefused) {
+  UlogWriter w = imu_log();
+  w.add_logged(0, 2, "cpuload");
+  w.data(2, UlogPayload().u64(1100000).f32(0.3f));
+  try {
+    (void)import_px4(parse_ulog(w.bytes, "noimu.ulg"), {});
+    FAIL() << "no error";
+  } catch (const UlogError& e) {
+    EXPECT_NE(std::string(e.what()).find("noimu.ulg: no sensor_combined"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rvp::importers
