@@ -6,5 +6,6 @@ add_library(rvp_importer_ulog STATIC
   ${CMAKE_CURRENT_LIST_DIR}/px4_param_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/px4_mode_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/px4_events.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/px4_import.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/px4_import.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/px4_import_report.cpp)
 target_link_libraries(rvp_importer_ulog PUBLIC rvp_importers_common PRIVATE rvp_warnings)
