@@ -19,7 +19,8 @@
 // can1_board.hpp) and passes the register block placed at CAN1's address.
 // Calling context: one task (never the control ISR); not thread-safe. init() is start-up only.
 // RAM: 28 B on the M4 (vtable pointer, register reference, poll hook + context, poll limit,
-// overrun counter, state). Flash: ~1.5 KiB (-O2), of which bit_timing() is 628 B.
+// overrun counter, state). Flash (M4 Release -O3): 1.55 KiB, of which bit_timing() is 628 B;
+// 1.8 KiB linked into an image with the board hook and a minimal caller (2026-12-17).
 // Allocates no. Blocks no, except init()'s bounded polling (poll_limit register reads).
 #pragma once
 #include <cstdint>

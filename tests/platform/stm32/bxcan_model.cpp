@@ -79,6 +79,8 @@ void BxCanModel::take_writes() {
       pending_[m] = true;
       request_seq_[m] = seq_++;
       snapshot_[m] = WireFrame{box.tir, box.tdtr, box.tdlr, box.tdhr};
+      // A new request clears the mailbox's previous completion status (RQCP and with it the rest).
+      tsr_flags_ &= ~(tsr_rqcp(m) | tsr_txok(m) | tsr_alst(m) | tsr_terr(m));
     }
   }
   const uint32_t tsr = r_.tsr;

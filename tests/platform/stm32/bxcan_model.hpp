@@ -19,7 +19,8 @@
 // activation, FINIT stops reception), ESR counters/flags, bus-off and ABOM recovery.
 // Not modelled (a driver using them fails loudly or sees nothing): FIFO 1 reception, 16-bit
 // filter scale, interrupts, time-triggered mode, LOW bits, ABRQ, MCR.RESET, loop-back/silent,
-// the bus itself (frames are injected and taken off the "wire" by the test).
+// wake-up from sleep by bus activity (AWUM), error counting (the test sets TEC/REC), the bus
+// itself (frames are injected and taken off the "wire" by the test).
 #pragma once
 #include <cstdint>
 #include <deque>
