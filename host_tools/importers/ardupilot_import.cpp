@@ -1,0 +1,235 @@
+// ArduPilot DataFlash -> ImportedFlight (see ardupilot_import.hpp).
+#include "host_tools/importers/ardupilot_import.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "host_tools/importers/ardupilot_ticks.hpp"
+
+namespace rvp::importers {
+
+namespace core = rvp::core;
+
+namespace {
+
+using ParamValues = std::map<std::string, float>;
+
+// The first value logged for every name: the boot dump, the table the flight started with.
+ParamValues first_values(const ArdupilotStreams& s) {
+  ParamValues v;
+  for (const ApParm& p : s.parm) v.emplace(p.name, p.value);
+  return v;
+}
+
+ImportedVehicle detect_vehicle(const ArdupilotStreams& s, const ArdupilotImportOptions& opt,
+                               std::vector<std::string>& warnings) {
+  const bool says_rover =
+      s.firmware.find("ArduRover") != std::string::npos || s.firmware.find("APMrover2") != std::string::npos;
+  const bool says_copter = s.firmware.find("ArduCopter") != std::string::npos;
+  if (opt.rover) {
+    if (says_copter) warnings.push_back("--rover given, but the log's firmware is '" + s.firmware + "'");
+    return ImportedVehicle::kRover;
+  }
+  if (says_rover) return ImportedVehicle::kRover;
+  if (!says_copter) {
+    warnings.push_back(s.firmware.empty() ? "no firmware string (MSG/VER) in the log: imported as a quad (--rover for a rover)"
+                                          : "firmware '" + s.firmware + "' is neither ArduCopter nor ArduRover: imported as a quad");
+  }
+  return ImportedVehicle::kQuad;
+}
+
+LocalFrame choose_origin(const ArdupilotStreams& s, std::vector<std::string>& warnings) {
+  if (s.ekf_origin.known) return {s.ekf_origin.lat_deg, s.ekf_origin.lng_deg, s.ekf_origin.alt_m};
+  for (const ApGps& g : s.gps) {
+    if (g.status >= 3) {
+      warnings.push_back("no ORGN (EKF origin) message: GPS and mission positions are NED from the first GPS 3D fix, "
+                         "the EKF's own origin may differ by metres");
+      return {g.lat_deg, g.lng_deg, g.alt_m};
+    }
+  }
+  if (!s.gps.empty() || !s.cmd.empty()) {
+    warnings.push_back("no ORGN message and no GPS 3D fix: GPS and mission positions are NED from lat 0, lng 0");
+  }
+  return {};
+}
+
+float param_or(const ParamValues& p, const std::string& name, float fallback, bool* defaulted) {
+  const auto it = p.find(name);
+  if (it == p.end() || std::fabs(it->second) < 0.5f) {  // 0: unset (ArduCopter then uses RC3's range)
+    *defaulted = true;
+    return fallback;
+  }
+  return it->second;
+}
+
+PwmChannel servo_channel(const ParamValues& p, int n, std::vector<std::string>& warnings) {
+  const std::string pre = "SERVO" + std::to_string(n) + "_";
+  bool def = false;
+  PwmChannel c;
+  c.min_us = param_or(p, pre + "MIN", 1100.0f, &def);
+  c.trim_us = param_or(p, pre + "TRIM", 1500.0f, &def);
+  c.max_us = param_or(p, pre + "MAX", 1900.0f, &def);
+  const auto rev = p.find(pre + "REVERSED");
+  c.reversed = rev != p.end() && std::fabs(rev->second) >= 0.5f;
+  if (def) warnings.push_back(pre + "MIN/TRIM/MAX not all in the log: 1100/1500/1900 us assumed for those missing");
+  return c;
+}
+
+PwmScaling pwm_scaling(const ParamValues& p, ImportedVehicle v, std::vector<std::string>& warnings) {
+  PwmScaling s;
+  if (v == ImportedVehicle::kRover) {
+    s.steering = servo_channel(p, 1, warnings);
+    s.throttle = servo_channel(p, 3, warnings);
+    return s;
+  }
+  bool def = false;
+  s.mot_min_us = param_or(p, "MOT_PWM_MIN", 1000.0f, &def);
+  s.mot_max_us = param_or(p, "MOT_PWM_MAX", 2000.0f, &def);
+  if (def) {
+    warnings.push_back("MOT_PWM_MIN/MAX unset in the log: motors normalised with " + std::to_string(int(s.mot_min_us)) +
+                       "/" + std::to_string(int(s.mot_max_us)) + " us");
+  }
+  return s;
+}
+
+void damage_warnings(const dataflash::ReadStats& r, std::vector<std::string>& w) {
+  if (r.garbage_runs > 0) {
+    w.push_back(std::to_string(r.garbage_bytes) + " bytes in " + std::to_string(r.garbage_runs) +
+                " stretches were not DataFlash messages and were skipped (first at offset " +
+                std::to_string(r.first_garbage_offset) + ")");
+  }
+  if (r.unknown_type_headers > 0) {
+    w.push_back(std::to_string(r.unknown_type_headers) + " message headers of types no FMT defines were skipped");
+  }
+  if (r.bad_length_messages > 0) {
+    w.push_back(std::to_string(r.bad_length_messages) +
+                " messages of a FMT whose length disagrees with its format were skipped");
+  }
+  if (r.torn_tail_bytes > 0) {
+    w.push_back("the last message is torn (" + std::to_string(r.torn_tail_bytes) + " bytes at the end): skipped");
+  }
+}
+
+void stream_warnings(const ArdupilotStreams& s, const TickBuildStats& ts, std::vector<std::string>& w) {
+  if (s.kf.empty()) {
+    w.push_back(s.pos.empty() ? "no XKF1/NKF1/POS: the estimate's position is zero"
+                              : "no XKF1/NKF1 (EKF) messages: estimate position from POS, velocity from GPS");
+  }
+  if (s.att_deg.empty()) w.push_back("no ATT messages: the estimate's attitude is zero");
+  if (s.rcou.empty()) w.push_back("no RCOU messages: motor commands are zero");
+  if (!s.gps.empty() && s.gpa_hacc.empty()) w.push_back("no GPA messages: GPS horizontal accuracy is HDop in metres");
+  if (ts.coalesced_samples > 0) {
+    w.push_back(std::to_string(ts.coalesced_samples) +
+                " slow-sensor samples arrived within one tick of a later one: only the later is kept");
+  }
+  if (s.messages_without_time > 0) {
+    w.push_back(std::to_string(s.messages_without_time) + " messages without TimeUS/TimeMS took the time before them");
+  }
+  uint64_t unmapped = 0;
+  for (const auto& [name, n] : s.unmapped) unmapped += n;
+  if (unmapped > 0) {
+    w.push_back(std::to_string(unmapped) + " messages of " + std::to_string(s.unmapped.size()) +
+                " kinds are not mapped (listed in the import report)");
+  }
+}
+
+// Drops samples older than the one before them (a log restarted mid-file, a damaged TimeUS):
+// the resampling walks every stream forward in time.
+template <typename T>
+uint64_t keep_monotonic(std::vector<T>& v) {
+  const size_t before = v.size();
+  size_t out = 0;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (out == 0 || v[i].t_us >= v[out - 1].t_us) v[out++] = v[i];
+  }
+  v.resize(out);
+  return before - out;
+}
+
+void keep_streams_monotonic(ArdupilotStreams& s, std::vector<std::string>& w) {
+  const uint64_t dropped = keep_monotonic(s.imu) + keep_monotonic(s.gps) + keep_monotonic(s.baro_alt_m) +
+                           keep_monotonic(s.range_m) + keep_monotonic(s.mag_ga) + keep_monotonic(s.att_deg) +
+                           keep_monotonic(s.gpa_hacc) + keep_monotonic(s.kf) + keep_monotonic(s.pos) +
+                           keep_monotonic(s.rcou);
+  if (dropped > 0) w.push_back(std::to_string(dropped) + " sensor/estimate/output samples went back in time and were dropped");
+}
+
+void check_span(const ArdupilotStreams& s, const std::string& name, double max_s) {
+  const double span_s = static_cast<double>(s.imu.back().t_us - s.imu.front().t_us) * 1e-6;
+  if (span_s > max_s) {
+    throw std::runtime_error(name + ": the IMU samples span " + std::to_string(span_s) + " s (TimeUS " +
+                             std::to_string(s.imu.front().t_us) + " to " + std::to_string(s.imu.back().t_us) +
+                             "), more than the " + std::to_string(max_s) + " s a flight is expected to last");
+  }
+}
+
+}  // namespace
+
+ArdupilotImport import_ardupilot(const std::vector<uint8_t>& bytes, const std::string& name,
+                                 const ArdupilotImportOptions& opt) {
+  ArdupilotImport imp;
+  imp.streams = collect_ardupilot_streams(bytes, name, &imp.read);
+  const ArdupilotStreams& s = imp.streams;
+  if (s.imu.empty()) {
+    throw std::runtime_error(name + ": no IMU messages (instance 0) in " + std::to_string(imp.read.messages) +
+                             " DataFlash messages: expected IMU GyrX..AccZ, the samples the control-loop grid is built on");
+  }
+  ImportedFlight& f = imp.flight;
+  f.source = name;
+  std::vector<std::string>& w = f.warnings;
+  damage_warnings(imp.read, w);
+  keep_streams_monotonic(imp.streams, w);
+  check_span(s, name, opt.max_duration_s);
+  f.vehicle = detect_vehicle(s, opt, w);
+  f.loop_rate_hz = f.vehicle == ImportedVehicle::kRover ? 50.0 : 400.0;
+  const LocalFrame origin = choose_origin(s, w);
+  const core::Vehicle table_vehicle = f.vehicle == ImportedVehicle::kRover ? core::Vehicle::kRover : core::Vehicle::kCopter;
+  ArdupilotEvents ev = import_ardupilot_events(s, table_vehicle, origin);
+  f.events = std::move(ev.events);
+  f.unmapped_params = std::move(ev.unmapped_params);
+  imp.boot_params = std::move(ev.boot_params);
+  imp.boot_unmapped = std::move(ev.boot_unmapped);
+  w.insert(w.end(), ev.warnings.begin(), ev.warnings.end());
+  TickBuildStats ts;
+  f.ticks = build_ardupilot_ticks(s, f.vehicle, origin, pwm_scaling(first_values(s), f.vehicle, w), &ts, &w);
+  stream_warnings(s, ts, w);
+  return imp;
+}
+
+ArdupilotImport import_ardupilot_file(const std::string& path, const ArdupilotImportOptions& opt) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return import_ardupilot(bytes, path, opt);
+}
+
+std::string ardupilot_import_report(const ArdupilotImport& imp) {
+  const ImportedFlight& f = imp.flight;
+  std::ostringstream o;
+  o << "source: " << f.source << "\nfirmware: " << (imp.streams.firmware.empty() ? "(not in the log)" : imp.streams.firmware)
+    << "\nvehicle: " << (f.vehicle == ImportedVehicle::kRover ? "rover" : "quad") << "\nloop rate: " << f.loop_rate_hz
+    << " Hz\nticks: " << f.ticks.size() << "\nevents: " << f.events.size() << "\nestimate from: "
+    << (imp.streams.kf_source.empty() ? "POS/GPS" : imp.streams.kf_source) << "\n\nbytes: " << imp.read.file_bytes
+    << "\nmessages decoded: " << imp.read.messages << "\nskipped: " << imp.read.garbage_bytes << " bytes in "
+    << imp.read.garbage_runs << " stretches, " << imp.read.unknown_type_headers << " unknown-type headers, "
+    << imp.read.bad_length_messages << " bad-length messages, torn tail " << imp.read.torn_tail_bytes << " bytes\n";
+  o << "\nmapped messages (type count):\n";
+  for (const auto& [name, n] : imp.streams.mapped) o << "  " << name << " " << n << "\n";
+  o << "\nnot mapped (type count):\n";
+  for (const auto& [name, n] : imp.streams.unmapped) o << "  " << name << " " << n << "\n";
+  o << "\nboot parameter dump: " << imp.boot_params.size() << " parameters, "
+    << imp.boot_params.size() - imp.boot_unmapped.size() << " known to our ParamTable, " << imp.boot_unmapped.size()
+    << " not:\n";
+  for (const std::string& n : imp.boot_unmapped) o << "  " << n << "\n";
+  o << "\nparameter sets in flight not mapped (" << f.unmapped_params.size() << "):\n";
+  for (const std::string& p : f.unmapped_params) o << "  " << p << "\n";
+  o << "\nwarnings (" << f.warnings.size() << "):\n";
+  for (const std::string& w : f.warnings) o << "  " << w << "\n";
+  return o.str();
+}
+
+}  // namespace rvp::importers

@@ -1,0 +1,392 @@
+// The ArduPilot importer end to end: a flight of our field simulator (quad_square, rover_square)
+// written as the DataFlash log ArduPilot would have written (dataflash_flight_fixture.hpp),
+// imported back, must be the flight that flew, within the resampling error of the log's rates;
+// and write_onboard_log over it must give an onboard.rvlog whose events are the DataFlash file's.
+// Synthetic small logs check the rules one by one (boot dump, unknown names and modes, arming
+// said twice, PWM defaults, no IMU).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/importers/ardupilot_import.hpp"
+#include "host_tools/logfile/log_file.hpp"
+#include "tests/core/logger/model_trajectory.hpp"
+#include "tests/host_tools/importers/dataflash_flight_fixture.hpp"
+
+namespace rvp::importers {
+namespace {
+
+namespace core = rvp::core;
+namespace fs = std::filesystem;
+using rvp::test::DataflashWriter;
+using rvp::test::FlightRecording;
+namespace ids = rvp::test::df_ids;
+
+struct Flown {
+  FlightRecording rec;
+  std::vector<uint8_t> bin;
+};
+
+Flown fly_and_write(const std::string& scenario, core::Vehicle v) {
+  Flown f;
+  const rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/" + scenario);
+  rvp::fieldsim::FlyOptions opt;
+  opt.seed = 3;
+  opt.tap = &f.rec;
+  (void)rvp::fieldsim::fly(sc, opt);
+  f.bin = rvp::test::FlightToDataflash(f.rec, v).write();
+  return f;
+}
+
+const Flown& quad_flight() {
+  static const Flown f = fly_and_write("quad_square.txtpb", core::Vehicle::kCopter);
+  return f;
+}
+
+// The flight's events as the DataFlash file carries them (a guided target is not a mission item).
+std::vector<core::Event> flown_events(const FlightRecording& rec) {
+  std::vector<core::Event> out;
+  for (const auto& te : rec.events) {
+    const bool guided_target = te.e.kind == core::EventKind::kMissionCurrent && te.e.mission.seq == 0xFFFF;
+    if (!guided_target) out.push_back(te.e);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const core::Event& a, const core::Event& b) { return a.t_us < b.t_us; });
+  return out;
+}
+
+struct MaxError {
+  double v = 0.0;
+  void add(double a, double b) { v = std::max(v, std::fabs(a - b)); }
+};
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * 3.14159265358979323846); }
+
+TEST(DataflashImport, QuadFlightImportsBackAsItFlew) {
+  const Flown& f = quad_flight();
+  const ArdupilotImport imp = import_ardupilot(f.bin, "quad_square.bin", {});
+  const ImportedFlight& got = imp.flight;
+  EXPECT_EQ(got.vehicle, ImportedVehicle::kQuad);
+  EXPECT_EQ(imp.streams.firmware, "ArduCopter V4.5.7 (fixture)");
+  ASSERT_EQ(got.ticks.size(), f.rec.ticks.size());
+  MaxError gps_pos, gps_vel, mag, est_pos, est_vel, att, motor;
+  size_t fresh_mismatch = 0, gps_fresh = 0;
+  for (size_t k = 0; k < got.ticks.size(); ++k) {
+    const ImportedTick& a = got.ticks[k];
+    const ImportedTick& b = f.rec.ticks[k];
+    ASSERT_EQ(a.frame.t_us, b.frame.t_us) << k;
+    // Every tick has its own IMU sample in the log: exact.
+    ASSERT_EQ(std::memcmp(&a.frame.imu, &b.frame.imu, sizeof a.frame.imu), 0) << k;
+    fresh_mismatch += size_t{a.frame.gps.fresh != b.frame.gps.fresh} + size_t{a.frame.baro.fresh != b.frame.baro.fresh} +
+                      size_t{a.frame.mag.fresh != b.frame.mag.fresh};
+    if (b.frame.gps.fresh) {
+      ++gps_fresh;
+      EXPECT_EQ(a.frame.gps.num_sats, b.frame.gps.num_sats);
+      EXPECT_EQ(a.frame.gps.has_fix, b.frame.gps.has_fix);
+      for (int i = 0; i < 3; ++i) {
+        gps_pos.add(a.frame.gps.pos_ned_m[i], b.frame.gps.pos_ned_m[i]);
+        gps_vel.add(a.frame.gps.vel_ned_mps[i], b.frame.gps.vel_ned_mps[i]);
+      }
+      EXPECT_NEAR(a.frame.gps.hacc_m, b.frame.gps.hacc_m, 0.006);
+    }
+    if (b.frame.baro.fresh) {
+      EXPECT_EQ(a.frame.baro.alt_m, b.frame.baro.alt_m);
+    }
+    if (b.frame.mag.fresh) {
+      for (int i = 0; i < 3; ++i) mag.add(a.frame.mag.field_body_ga[i], b.frame.mag.field_body_ga[i]);
+    }
+    for (int i = 0; i < 3; ++i) {
+      est_pos.add(a.estimate.pos_ned_m[i], b.estimate.pos_ned_m[i]);
+      est_vel.add(a.estimate.vel_ned_mps[i], b.estimate.vel_ned_mps[i]);
+      att.add(wrap_pi(a.estimate.euler_rad[i] - b.estimate.euler_rad[i]), 0.0);
+      EXPECT_EQ(a.estimate.rates_body_radps[i], b.frame.imu.gyro_body_radps[i]);
+    }
+    for (int i = 0; i < 4; ++i) motor.add(a.command.motor[i], b.command.motor[i]);
+  }
+  EXPECT_EQ(fresh_mismatch, 0u);
+  EXPECT_GT(gps_fresh, 100u);
+  // Quantisation of the log's fields: lat/lng 1e-7 deg (1.1 cm), Alt 1 cm, MAG 1 mGauss, PWM 1 us.
+  EXPECT_LT(gps_pos.v, 0.012);
+  EXPECT_LT(gps_vel.v, 1e-4);
+  EXPECT_LT(mag.v, 0.0006);
+  EXPECT_LT(motor.v, 0.0006);
+  // XKF1/ATT at 100 Hz interpolated to 400 Hz: the estimate moves little within 10 ms, except where
+  // a GPS fusion steps it (the step is then spread over one 10 ms interval).
+  EXPECT_LT(est_pos.v, 0.05) << "position, m";
+  EXPECT_LT(est_vel.v, 0.25) << "velocity, m/s";
+  EXPECT_LT(att.v, 0.02) << "attitude, rad";
+}
+
+void expect_same_event(const core::Event& a, const core::Event& b, size_t i) {
+  ASSERT_EQ(a.kind, b.kind) << i;
+  EXPECT_EQ(a.t_us, b.t_us) << i;
+  switch (a.kind) {
+    case core::EventKind::kParamSet:
+      EXPECT_STREQ(a.param_set.name, b.param_set.name) << i;
+      EXPECT_EQ(a.param_set.old_value, b.param_set.old_value) << i << " " << a.param_set.name;
+      EXPECT_EQ(a.param_set.new_value, b.param_set.new_value) << i;
+      break;
+    case core::EventKind::kModeChange:
+      EXPECT_EQ(a.mode_change.new_mode, b.mode_change.new_mode) << i;
+      EXPECT_EQ(a.mode_change.reason, b.mode_change.reason) << i;
+      break;
+    case core::EventKind::kArm: EXPECT_EQ(a.arm.armed, b.arm.armed) << i; break;
+    case core::EventKind::kMissionItem:
+    case core::EventKind::kMissionCurrent:
+      EXPECT_EQ(a.mission.seq, b.mission.seq) << i;
+      EXPECT_EQ(a.mission.cmd, b.mission.cmd) << i;
+      EXPECT_NEAR(a.mission.x_m, b.mission.x_m, 0.012) << i;
+      EXPECT_NEAR(a.mission.y_m, b.mission.y_m, 0.012) << i;
+      EXPECT_NEAR(a.mission.z_m, b.mission.z_m, 1e-5) << i;
+      EXPECT_EQ(a.mission.param, b.mission.param) << i;
+      if (a.kind == core::EventKind::kMissionItem) {
+        EXPECT_EQ(a.mission.count, b.mission.count) << i;
+      }
+      break;
+  }
+}
+
+TEST(DataflashImport, QuadFlightEventsAreTheFlightsEvents) {
+  const Flown& f = quad_flight();
+  const ArdupilotImport imp = import_ardupilot(f.bin, "quad_square.bin", {});
+  const std::vector<core::Event> want = flown_events(f.rec);
+  ASSERT_GE(want.size(), 5u);
+  ASSERT_EQ(imp.flight.events.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) expect_same_event(imp.flight.events[i], want[i], i);
+  // The boot dump is the initial table, not events; the two ArduPilot names ours lacks are listed.
+  EXPECT_GT(imp.boot_params.size(), 50u);
+  EXPECT_NE(std::find(imp.boot_unmapped.begin(), imp.boot_unmapped.end(), "LOG_BITMASK"), imp.boot_unmapped.end());
+  EXPECT_TRUE(imp.flight.unmapped_params.empty());
+  for (const std::string& w : imp.flight.warnings) EXPECT_EQ(w.find("MOT_PWM"), std::string::npos) << w;
+}
+
+TEST(DataflashImport, OnboardLogOfTheImportHoldsTheDataflashEvents) {
+  const Flown& f = quad_flight();
+  const ArdupilotImport imp = import_ardupilot(f.bin, "quad_square.bin", {});
+  const fs::path dir = fs::temp_directory_path() / "rvp_dataflash_import_test";
+  fs::create_directories(dir);
+  const std::string path = (dir / "onboard.rvlog").string();
+  write_onboard_log(imp.flight, rvp::test::synthetic_quad_model(), path);
+  const rvp::logfile::LogFile log = rvp::logfile::load_log(path);
+  std::vector<rvp::proto::LogEvent> got;
+  for (const auto& e : log.records) {
+    if (e.record.has_event()) got.push_back(e.record.event());
+  }
+  const std::vector<core::Event>& want = imp.flight.events;
+  ASSERT_EQ(got.size(), want.size());
+  size_t params = 0, modes = 0, arms = 0;
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(got[i].t_us(), want[i].t_us) << i;
+    if (want[i].kind == core::EventKind::kParamSet) {
+      ++params;
+      ASSERT_TRUE(got[i].has_param_set()) << i;
+      EXPECT_EQ(got[i].param_set().name(), want[i].param_set.name);
+      EXPECT_EQ(got[i].param_set().old_value(), want[i].param_set.old_value);
+      EXPECT_EQ(got[i].param_set().new_value(), want[i].param_set.new_value);
+    } else if (want[i].kind == core::EventKind::kModeChange) {
+      ++modes;
+      ASSERT_TRUE(got[i].has_mode_change()) << i;
+      EXPECT_EQ(got[i].mode_change().new_mode(), want[i].mode_change.new_mode);
+    } else if (want[i].kind == core::EventKind::kArm) {
+      ++arms;
+      ASSERT_TRUE(got[i].has_arm()) << i;
+      EXPECT_EQ(got[i].arm().armed(), want[i].arm.armed);
+    } else {
+      ASSERT_TRUE(got[i].has_mission_item()) << i;
+      EXPECT_EQ(got[i].mission_item().seq(), want[i].mission.seq);
+    }
+  }
+  EXPECT_GT(params, 0u);
+  EXPECT_GT(modes, 0u);
+  EXPECT_GE(arms, 2u);
+  EXPECT_EQ(log.stats.undecodable, 0u);
+  fs::remove_all(dir);
+}
+
+void write_file(const std::string& path, const std::vector<uint8_t>& b) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+}
+
+// The file path reads what the byte path reads. With RVP_DATAFLASH_FIXTURE_DIR set, the fixture
+// .bin is also left there (a corpus for dataflash_fuzz, an input to try `rvplayer import` on).
+TEST(DataflashImport, FileImportIsTheByteImport) {
+  const Flown& f = quad_flight();
+  const fs::path dir = fs::temp_directory_path() / "rvp_dataflash_file_test";
+  fs::create_directories(dir);
+  const std::string path = (dir / "quad_square.bin").string();
+  write_file(path, f.bin);
+  if (const char* keep = std::getenv("RVP_DATAFLASH_FIXTURE_DIR")) write_file(std::string(keep) + "/quad_square.bin", f.bin);
+  const ArdupilotImport a = import_ardupilot_file(path, {});
+  const ArdupilotImport b = import_ardupilot(f.bin, path, {});
+  EXPECT_EQ(a.flight.ticks.size(), b.flight.ticks.size());
+  EXPECT_EQ(a.flight.events.size(), b.flight.events.size());
+  EXPECT_EQ(ardupilot_import_report(a), ardupilot_import_report(b));
+  EXPECT_THROW(import_ardupilot_file((dir / "missing.bin").string(), {}), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(DataflashImport, RoverFlightIsDetectedAndItsThrottleAndSteeringImported) {
+  const Flown f = fly_and_write("rover_square.txtpb", core::Vehicle::kRover);
+  if (const char* keep = std::getenv("RVP_DATAFLASH_FIXTURE_DIR")) write_file(std::string(keep) + "/rover_square.bin", f.bin);
+  const ArdupilotImport imp = import_ardupilot(f.bin, "rover_square.bin", {});
+  ASSERT_EQ(imp.flight.vehicle, ImportedVehicle::kRover);
+  EXPECT_EQ(imp.flight.loop_rate_hz, 50.0);
+  ASSERT_EQ(imp.flight.ticks.size(), f.rec.ticks.size());
+  MaxError thr, steer, pos;
+  double max_throttle = 0.0;
+  for (size_t k = 0; k < f.rec.ticks.size(); ++k) {
+    const ImportedTick& a = imp.flight.ticks[k];
+    const ImportedTick& b = f.rec.ticks[k];
+    thr.add(a.command.motor[0], b.command.motor[0]);
+    steer.add(a.command.motor[1], b.command.motor[1]);
+    for (int i = 0; i < 2; ++i) pos.add(a.estimate.pos_ned_m[i], b.estimate.pos_ned_m[i]);
+    EXPECT_EQ(a.estimate.pos_ned_m[2], 0.0f);
+    max_throttle = std::max(max_throttle, double(b.command.motor[0]));
+  }
+  EXPECT_GT(max_throttle, 0.1);  // the rover drove
+  EXPECT_LT(thr.v, 0.002);       // 1 us of 400
+  EXPECT_LT(steer.v, 0.002);
+  EXPECT_LT(pos.v, 0.2);  // XKF1 every 4th tick at 50 Hz: 80 ms spans at a few m/s
+  const std::vector<core::Event> want = flown_events(f.rec);
+  ASSERT_EQ(imp.flight.events.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) expect_same_event(imp.flight.events[i], want[i], i);
+}
+
+// A minimal log: FMTs, a boot dump, IMU samples at 400 Hz over 1 s.
+DataflashWriter small_log(bool with_pwm_params) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  w.write(ids::kMsg, {uint64_t{0}, "ArduCopter V4.5.7"});
+  w.write(ids::kParm, {uint64_t{100}, "PSC_VELXY_P", 2.0, 0.0});
+  w.write(ids::kParm, {uint64_t{100}, "SERIAL0_BAUD", 115.0, 0.0});
+  if (with_pwm_params) {
+    w.write(ids::kParm, {uint64_t{100}, "MOT_PWM_MIN", 1100.0, 0.0});
+    w.write(ids::kParm, {uint64_t{100}, "MOT_PWM_MAX", 1900.0, 0.0});
+  }
+  for (int k = 0; k <= 400; ++k) {
+    w.write(ids::kImu, {uint64_t(1000000 + 2500 * k), 0, 0.1, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+    if (k == 200) {
+      std::vector<rvp::test::DfValue> rc = {uint64_t(1000000 + 2500 * k), 1500, 1500, 1700, 1300};
+      for (int c = 4; c < 14; ++c) rc.emplace_back(0);
+      w.write(ids::kRcou, rc);
+    }
+  }
+  return w;
+}
+
+TEST(DataflashImport, ParamSetsAfterTheBootDumpAreEventsAndUnknownNamesListed) {
+  DataflashWriter w = small_log(true);
+  w.write(ids::kParm, {uint64_t{1200000}, "PSC_VELXY_P", 19.0, 0.0});   // the tampering of issue 3
+  w.write(ids::kParm, {uint64_t{1300000}, "SERIAL0_BAUD", 57.0, 0.0});  // a name our table lacks
+  w.write(ids::kParm, {uint64_t{1400000}, "WPNAV_SPEED", 800.0, 0.0});  // not in the dump: old = our default
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "p.bin", {});
+  const auto& ev = imp.flight.events;
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_STREQ(ev[0].param_set.name, "PSC_VELXY_P");
+  EXPECT_EQ(ev[0].t_us, 1200000u);
+  EXPECT_EQ(ev[0].param_set.old_value, 2.0f);
+  EXPECT_EQ(ev[0].param_set.new_value, 19.0f);
+  EXPECT_EQ(ev[1].param_set.old_value, core::ParamTable(core::Vehicle::kCopter).get(core::ParamId::WPNAV_SPEED));
+  ASSERT_EQ(imp.flight.unmapped_params.size(), 1u);
+  EXPECT_EQ(imp.flight.unmapped_params[0], "SERIAL0_BAUD=57 at 1.300 s");
+  EXPECT_EQ(imp.boot_params.size(), 4u);
+}
+
+TEST(DataflashImport, ModesMapByNumberAndUnknownModesAreWarnings) {
+  DataflashWriter w = small_log(true);
+  w.write(ids::kMode, {uint64_t{1100000}, 5, 5, 1});   // LOITER
+  w.write(ids::kMode, {uint64_t{1150000}, 16, 16, 1});  // POSHOLD: ours has none
+  w.write(ids::kMode, {uint64_t{1200000}, 6, 6, 8});   // RTL at MISSION_END
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "m.bin", {});
+  const auto& ev = imp.flight.events;
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0].mode_change.new_mode, 5);
+  EXPECT_EQ(ev[1].mode_change.new_mode, 6);
+  EXPECT_EQ(ev[1].mode_change.old_mode, 16);
+  EXPECT_EQ(ev[1].mode_change.reason, core::EventReason::kMissionComplete);
+  const auto& ws = imp.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) { return s.find("MODE 16") != std::string::npos; }));
+}
+
+TEST(DataflashImport, ArmingSaidByEvAndArmIsOneEventPerChange) {
+  DataflashWriter w = small_log(true);
+  for (uint64_t t : {1100000u, 1300000u}) {
+    const bool armed = t == 1100000u;
+    w.write(ids::kArm, {t, armed ? 1 : 0, 0, 0, 0});
+    w.write(ids::kEv, {t, armed ? 10 : 11});
+  }
+  w.write(ids::kEv, {uint64_t{1350000}, 18});  // LAND_COMPLETE: not mapped, counted
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "a.bin", {});
+  ASSERT_EQ(imp.flight.events.size(), 2u);
+  EXPECT_TRUE(imp.flight.events[0].arm.armed);
+  EXPECT_FALSE(imp.flight.events[1].arm.armed);
+  EXPECT_EQ(imp.streams.unmapped.at("EV Id 18"), 1u);
+}
+
+TEST(DataflashImport, MotorsAreNormalisedWithTheLogsPwmRangeElseDefaultsAndAWarning) {
+  const ArdupilotImport with = import_ardupilot(small_log(true).bytes(), "w.bin", {});
+  const ImportedTick& a = with.flight.ticks.back();
+  EXPECT_NEAR(a.command.motor[0], 0.5f, 1e-6);    // 1500 in 1100..1900
+  EXPECT_NEAR(a.command.motor[2], 0.75f, 1e-6);   // 1700
+  EXPECT_NEAR(a.command.motor[3], 0.25f, 1e-6);   // 1300
+  EXPECT_EQ(with.flight.ticks.front().command.motor[0], 0.0f);  // before the first RCOU
+  const ArdupilotImport without = import_ardupilot(small_log(false).bytes(), "wo.bin", {});
+  EXPECT_NEAR(without.flight.ticks.back().command.motor[2], 0.7f, 1e-6);  // 1700 in 1000..2000
+  const auto& ws = without.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) { return s.find("MOT_PWM") != std::string::npos; }));
+}
+
+TEST(DataflashImport, TicksSpanTheImuSamplesOnTheLoopGrid) {
+  const ArdupilotImport imp = import_ardupilot(small_log(true).bytes(), "t.bin", {});
+  ASSERT_EQ(imp.flight.ticks.size(), 401u);
+  EXPECT_EQ(imp.flight.ticks.front().frame.t_us, 1000000u);
+  EXPECT_EQ(imp.flight.ticks.back().frame.t_us, 2000000u);
+  EXPECT_EQ(imp.flight.loop_rate_hz, 400.0);
+}
+
+TEST(DataflashImport, SlowImuIsHeldAndItsRateWarned) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  for (int k = 0; k <= 50; ++k) {  // 50 Hz
+    w.write(ids::kImu, {uint64_t(20000 * k), 0, double(k), 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 50, 50});
+  }
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "s.bin", {});
+  ASSERT_EQ(imp.flight.ticks.size(), 401u);
+  EXPECT_EQ(imp.flight.ticks[7].frame.imu.gyro_body_radps[0], 0.0f);  // held from t = 0
+  EXPECT_EQ(imp.flight.ticks[8].frame.imu.gyro_body_radps[0], 1.0f);  // the sample at 20 ms
+  const auto& ws = imp.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) { return s.find("50 Hz") != std::string::npos; }));
+}
+
+TEST(DataflashImport, LogWithoutImuIsAnErrorSayingWhatWasExpected) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  w.write(ids::kMsg, {uint64_t{0}, "ArduCopter V4.5.7"});
+  try {
+    (void)import_ardupilot(w.bytes(), "noimu.bin", {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("noimu.bin: no IMU"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DataflashImport, RoverOptionOverridesTheFirmwareString) {
+  ArdupilotImportOptions opt;
+  opt.rover = true;
+  const ArdupilotImport imp = import_ardupilot(small_log(true).bytes(), "r.bin", opt);
+  EXPECT_EQ(imp.flight.vehicle, ImportedVehicle::kRover);
+  EXPECT_EQ(imp.flight.ticks.size(), 51u);  // 1 s at 50 Hz
+  const auto& ws = imp.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) { return s.find("ArduCopter") != std::string::npos; }));
+}
+
+}  // namespace
+}  // namespace rvp::importers
