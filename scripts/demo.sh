@@ -5,10 +5,12 @@
 # diagnose each accident from the log alone and print the verdict and the report's path.
 # The motivating example (scenarios/motivating_example.txtpb) is flown with both causes and with
 # each alone and its outcomes printed; it does not yet crash only with both the tampered gain and
-# the gust (its header), so the cases diagnosed are DEMO_CASES (default: the quad whose horizontal velocity gain is tampered among nine legitimate
-# updates, the rover whose L1 period is, the rover's defective blocked check - all three the
-# what-if search over events and thresholds - and the quad's split-second gyro spoof - the
-# spoofing analysis along the SCG). Last, the whole attack suite (scenarios/attacks/) runs
+# the gust (its header), so the cases diagnosed are DEMO_CASES (default: the quad whose
+# horizontal velocity gain is tampered among nine legitimate updates, the rover whose L1 period
+# is, the rover's defective blocked check - all three the what-if search over events and
+# thresholds - and the quad's split-second gyro spoof - the spoofing analysis along the SCG).
+# Then the first case's log is pulled off the vehicle over real SocketCAN (offload_server_linux
+# in a QEMU guest) and its copy diagnosed. Last, the whole attack suite (scenarios/attacks/) runs
 # through `rvplayer eval attacks`, which prints the paper's Table VIII for RVPlayer and the SS and
 # MAYDAY baselines.
 #
@@ -51,6 +53,38 @@ for CASE in $CASES; do
     --out "$OUT/$CASE/diag"
   echo "open $OUT/$CASE/diag/report.html"
 done
+
+# The log as a forensics engineer gets it: pulled off the vehicle over CAN. The Cortex-A7 vehicle
+# build serves the first case's card image on a real kernel CAN bus (vcan0 in a QEMU guest,
+# scripts/vm_can.sh) and `rvplayer offload pull` copies it; the copy is diagnosed again.
+set -- $CASES
+OFF=$OUT/$1
+A7_SERVER=build/host/cross-a7/platform/linux/offload_server_linux
+X86_SERVER=build/host/platform/linux/offload_server_linux
+pull_over_can() {  # pull_over_can SERVER [qemu-arm]
+  echo
+  echo "== CAN offload: $1 serves $OFF/onboard.rvlog on vcan0 (QEMU guest); rvplayer offload pull copies it"
+  RC=0
+  scripts/vm_can.sh scripts/offload_guest.sh "$PWD/$RVPLAYER" "$PWD/$1" "$PWD/$OFF/onboard.rvlog" \
+    "$PWD/$OFF/pulled.rvlog" ${2:-} || RC=$?
+}
+RC=1
+if [ -x "$A7_SERVER" ]; then
+  pull_over_can "$A7_SERVER" qemu-arm
+  [ "$RC" = 0 ] || [ "$RC" = 77 ] || echo "(the Cortex-A7 server failed with status $RC; the x86-64 build serves instead)"
+fi
+if [ "$RC" != 0 ] && [ "$RC" != 77 ]; then pull_over_can "$X86_SERVER"; fi
+if [ "$RC" = 77 ]; then
+  echo "(CAN offload skipped: this machine cannot boot the guest, see above)"
+elif [ "$RC" != 0 ]; then
+  exit "$RC"
+else
+  cmp "$OFF/onboard.rvlog" "$OFF/pulled.rvlog" && echo "the pulled copy is the card's image, byte for byte"
+  case "$1" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac
+  "$RVPLAYER" diagnose "$OFF/pulled.rvlog" --model "$OUT/models/$VEHICLE.model" --scenario "scenarios/attacks/$1.txtpb" \
+    --out "$OFF/diag_pulled" 2>/dev/null | tail -2
+fi
+
 echo
 echo "== the attack suite, scenarios/attacks/ (Table VIII: RVPlayer vs the SS and MAYDAY baselines)"
 "$RVPLAYER" eval attacks --quad-model "$OUT/models/quad.model" --rover-model "$OUT/models/rover.model"
