@@ -3,6 +3,7 @@
 #include "host_tools/importers/px4_import.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -14,6 +15,9 @@ namespace rvp::importers {
 namespace {
 
 constexpr int kDownwardFacing = 25;  // distance_sensor.orientation ROTATION_DOWNWARD_FACING
+// Across an IMU gap longer than this (a logging dropout, a corrupt timestamp) the grid restarts
+// at the next sample instead of inventing seconds of ticks with a stale IMU.
+constexpr uint64_t kMaxImuGapUs = 500000;
 
 std::string hz(double v) {
   char buf[32];
@@ -86,22 +90,35 @@ GeoOrigin find_origin(const Streams& s) {
 }
 
 // The estimate's position and velocity at t: linear interpolation between the samples around it.
-void interpolate_lpos(const TopicSeries& s, const HoldCursor& c, uint64_t t_us, rvp::core::VehicleState* out) {
-  static const char* kCols[6] = {"x", "y", "z", "vx", "vy", "vz"};
+// Column indices of `names[0..n)` in `s` (resolved once: a long log has millions of lookups).
+template <size_t N>
+std::array<int, N> columns(const TopicSeries& s, const std::string& array_name) {
+  std::array<int, N> c{};
+  for (size_t k = 0; k < N; ++k) c[k] = s.col(array_name + "[" + std::to_string(k) + "]");
+  return c;
+}
+
+std::array<int, 6> lpos_columns(const TopicSeries& s) {
+  return {s.col("x"), s.col("y"), s.col("z"), s.col("vx"), s.col("vy"), s.col("vz")};
+}
+
+void interpolate_lpos(const TopicSeries& s, const std::array<int, 6>& cols, const HoldCursor& c, uint64_t t_us,
+                      rvp::core::VehicleState* out) {
   if (!s.present()) return;
   const size_t i1 = std::min(c.count(), s.size() - 1);
   const size_t i0 = c.any() ? c.latest() : 0;
   const double span = static_cast<double>(s.t_us(i1)) - static_cast<double>(s.t_us(i0));
   const double w = span > 0.0 ? (static_cast<double>(t_us) - static_cast<double>(s.t_us(i0))) / span : 0.0;
   for (int k = 0; k < 6; ++k) {
-    const int col = s.col(kCols[k]);
+    const int col = cols[static_cast<size_t>(k)];
     const double v = s.at(i0, col) + std::clamp(w, 0.0, 1.0) * (s.at(i1, col) - s.at(i0, col));
     (k < 3 ? out->pos_ned_m[k] : out->vel_ned_mps[k - 3]) = f32(v);
   }
 }
 
 // ZYX Euler angles of the body-to-NED quaternion (w, x, y, z), interpolated by normalised lerp.
-void interpolate_attitude(const TopicSeries& s, const HoldCursor& c, uint64_t t_us, rvp::core::VehicleState* out) {
+void interpolate_attitude(const TopicSeries& s, const std::array<int, 4>& cols, const HoldCursor& c, uint64_t t_us,
+                          rvp::core::VehicleState* out) {
   if (!s.present()) return;
   const size_t i1 = std::min(c.count(), s.size() - 1);
   const size_t i0 = c.any() ? c.latest() : 0;
@@ -109,7 +126,7 @@ void interpolate_attitude(const TopicSeries& s, const HoldCursor& c, uint64_t t_
   const double w = std::clamp(span > 0.0 ? (static_cast<double>(t_us) - static_cast<double>(s.t_us(i0))) / span : 0.0, 0.0, 1.0);
   double q0[4], q1[4], dot = 0.0;
   for (int k = 0; k < 4; ++k) {
-    const int col = s.col("q[" + std::to_string(k) + "]");
+    const int col = cols[static_cast<size_t>(k)];
     q0[k] = s.at(i0, col);
     q1[k] = s.at(i1, col);
     dot += q0[k] * q1[k];
@@ -159,7 +176,14 @@ PwmRange pwm_range(const UlogFile& log) {
 class TickBuilder {
  public:
   TickBuilder(const UlogFile& log, const Streams& s, const GeoOrigin& origin, ImportedVehicle vehicle)
-      : s_(s), origin_(origin), gps_(s.gps), pwm_(pwm_range(log)), quad_(vehicle == ImportedVehicle::kQuad) {}
+      : s_(s), origin_(origin), gps_(s.gps), pwm_(pwm_range(log)), quad_(vehicle == ImportedVehicle::kQuad),
+        gyro_(columns<3>(s.imu, "gyro_rad")), accel_(columns<3>(s.imu, "accelerometer_m_s2")),
+        mag_cols_(columns<3>(s.mag, "magnetometer_ga")), rate_cols_(columns<3>(s.rates, "xyz")),
+        lpos_cols_(lpos_columns(s.lpos)), q_cols_(columns<4>(s.att, "q")), motor_cols_(columns<4>(s.motors, "control")),
+        output_cols_(columns<4>(s.outputs, "output")), servo_col_(s.servos.col("control[0]")),
+        baro_col_(s.baro.col("baro_alt_meter")),
+        range_cols_{s.range.col("orientation"), s.range.col("current_distance"), s.range.col("min_distance"),
+                    s.range.col("max_distance"), s.range.col("signal_quality")} {}
 
   bool pwm_assumed() const { return pwm_.assumed; }
 
@@ -182,9 +206,8 @@ class TickBuilder {
     imu_c_.advance(s_.imu, t_us);
     if (!imu_c_.any()) return;
     for (int k = 0; k < 3; ++k) {
-      f->imu.gyro_body_radps[k] = f32(s_.imu.at(imu_c_.latest(), s_.imu.col("gyro_rad[" + std::to_string(k) + "]")));
-      f->imu.accel_body_mps2[k] =
-          f32(s_.imu.at(imu_c_.latest(), s_.imu.col("accelerometer_m_s2[" + std::to_string(k) + "]")));
+      f->imu.gyro_body_radps[k] = f32(s_.imu.at(imu_c_.latest(), gyro_[static_cast<size_t>(k)]));
+      f->imu.accel_body_mps2[k] = f32(s_.imu.at(imu_c_.latest(), accel_[static_cast<size_t>(k)]));
     }
   }
 
@@ -212,14 +235,14 @@ class TickBuilder {
     f->baro = last_.frame.baro;
     f->baro.fresh = baro_c_.advance(s_.baro, t_us);
     if (!f->baro.fresh) return;
-    const double alt = s_.baro.at(baro_c_.latest(), s_.baro.col("baro_alt_meter"));
+    const double alt = s_.baro.at(baro_c_.latest(), baro_col_);
     if (!baro_zeroed_) {
       // The barometer's altitude is AMSL by the standard atmosphere, off by the day's pressure:
       // zero it where the estimate says the vehicle is (or at its first reading).
       rvp::core::VehicleState e{};
       HoldCursor c;
       c.advance(s_.lpos, t_us);
-      interpolate_lpos(s_.lpos, c, t_us, &e);
+      interpolate_lpos(s_.lpos, lpos_cols_, c, t_us, &e);
       baro_zero_m_ = alt + static_cast<double>(e.pos_ned_m[2]);
       baro_zeroed_ = true;
     }
@@ -231,7 +254,7 @@ class TickBuilder {
     f->mag.fresh = mag_c_.advance(s_.mag, t_us);
     if (!f->mag.fresh) return;
     for (int k = 0; k < 3; ++k) {
-      f->mag.field_body_ga[k] = f32(s_.mag.at(mag_c_.latest(), s_.mag.col("magnetometer_ga[" + std::to_string(k) + "]")));
+      f->mag.field_body_ga[k] = f32(s_.mag.at(mag_c_.latest(), mag_cols_[static_cast<size_t>(k)]));
     }
   }
 
@@ -240,11 +263,11 @@ class TickBuilder {
     f->range.fresh = false;
     if (!range_c_.advance(s_.range, t_us)) return;
     const size_t i = range_c_.latest();
-    const int orient = s_.range.col("orientation");
+    const int orient = range_cols_[0];
     if (orient >= 0 && std::lround(s_.range.at(i, orient)) != kDownwardFacing) return;  // not ours: along body z only
-    const double d = s_.range.at(i, s_.range.col("current_distance"));
-    const double lo = s_.range.at(i, s_.range.col("min_distance")), hi = s_.range.at(i, s_.range.col("max_distance"));
-    const double quality = s_.range.at(i, s_.range.col("signal_quality"));
+    const double d = s_.range.at(i, range_cols_[1]);
+    const double lo = s_.range.at(i, range_cols_[2]), hi = s_.range.at(i, range_cols_[3]);
+    const double quality = s_.range.at(i, range_cols_[4]);
     f->range.fresh = true;
     f->range.dist_m = f32(d);
     f->range.healthy = std::isfinite(d) && !(d < lo) && !(d > hi) && !(std::fabs(quality) < 0.5);  // 0 = invalid, -1 = unknown
@@ -254,11 +277,11 @@ class TickBuilder {
     lpos_c_.advance(s_.lpos, t_us);
     att_c_.advance(s_.att, t_us);
     rates_c_.advance(s_.rates, t_us);
-    interpolate_lpos(s_.lpos, lpos_c_, t_us, e);
-    interpolate_attitude(s_.att, att_c_, t_us, e);
+    interpolate_lpos(s_.lpos, lpos_cols_, lpos_c_, t_us, e);
+    interpolate_attitude(s_.att, q_cols_, att_c_, t_us, e);
     for (int k = 0; k < 3; ++k) {
       e->rates_body_radps[k] = rates_c_.any()
-                                   ? f32(s_.rates.at(rates_c_.latest(), s_.rates.col("xyz[" + std::to_string(k) + "]")))
+                                   ? f32(s_.rates.at(rates_c_.latest(), rate_cols_[static_cast<size_t>(k)]))
                                    : f.imu.gyro_body_radps[k];
     }
     if (!quad_) {  // the rover's state vector: x, y, yaw, vx, vy, yaw rate (vehicle_state.hpp)
@@ -269,7 +292,7 @@ class TickBuilder {
   }
 
   double pwm_normalised(size_t i, int ch, bool centred) const {
-    const double pwm = s_.outputs.at(i, s_.outputs.col("output[" + std::to_string(ch) + "]"));
+    const double pwm = s_.outputs.at(i, output_cols_[static_cast<size_t>(ch)]);
     const double u = (pwm - pwm_.min_us[ch]) / (pwm_.max_us[ch] - pwm_.min_us[ch]);
     return centred ? std::clamp(2.0 * u - 1.0, -1.0, 1.0) : std::clamp(u, 0.0, 1.0);
   }
@@ -281,15 +304,15 @@ class TickBuilder {
     if (quad_) {
       for (int k = 0; k < 4; ++k) {  // PX4's and ArduPilot's quad-X motor order are the same
         if (motors_c_.any()) {
-          c->motor[k] = std::clamp(f32(s_.motors.at(motors_c_.latest(), s_.motors.col("control[" + std::to_string(k) + "]"))), 0.0f, 1.0f);
+          c->motor[k] = std::clamp(f32(s_.motors.at(motors_c_.latest(), motor_cols_[static_cast<size_t>(k)])), 0.0f, 1.0f);
         } else if (outputs_c_.any()) {
           c->motor[k] = f32(pwm_normalised(outputs_c_.latest(), k, false));
         }
       }
       return;
     }
-    if (motors_c_.any()) c->motor[0] = std::clamp(f32(s_.motors.at(motors_c_.latest(), s_.motors.col("control[0]"))), -1.0f, 1.0f);
-    if (servos_c_.any()) c->motor[1] = std::clamp(f32(s_.servos.at(servos_c_.latest(), s_.servos.col("control[0]"))), -1.0f, 1.0f);
+    if (motors_c_.any()) c->motor[0] = std::clamp(f32(s_.motors.at(motors_c_.latest(), motor_cols_[0])), -1.0f, 1.0f);
+    if (servos_c_.any()) c->motor[1] = std::clamp(f32(s_.servos.at(servos_c_.latest(), servo_col_)), -1.0f, 1.0f);
     if (!s_.motors.present() && outputs_c_.any()) c->motor[0] = f32(pwm_normalised(outputs_c_.latest(), 2, true));
     if (!s_.servos.present() && outputs_c_.any()) c->motor[1] = f32(pwm_normalised(outputs_c_.latest(), 0, true));
   }
@@ -299,11 +322,38 @@ class TickBuilder {
   const GpsColumns gps_;
   const PwmRange pwm_;
   const bool quad_;
+  const std::array<int, 3> gyro_, accel_, mag_cols_, rate_cols_;
+  const std::array<int, 6> lpos_cols_;
+  const std::array<int, 4> q_cols_, motor_cols_, output_cols_;
+  const int servo_col_, baro_col_;
+  const std::array<int, 5> range_cols_;  // orientation, current, min, max distance, signal quality
   HoldCursor imu_c_, gps_c_, baro_c_, mag_c_, range_c_, lpos_c_, att_c_, rates_c_, motors_c_, outputs_c_, servos_c_;
   ImportedTick last_{};
   bool baro_zeroed_ = false;
   double baro_zero_m_ = 0.0;
 };
+
+// The grid: every dt_us over the IMU's samples, restarted at the next sample after a long gap.
+std::vector<uint64_t> tick_times(const TopicSeries& imu, uint64_t dt_us, ImportedFlight* f) {
+  std::vector<uint64_t> ticks;
+  size_t next = 0;  // first sample after the current tick
+  uint64_t t = imu.t_us(0);
+  const uint64_t last = imu.t_us(imu.size() - 1);
+  while (true) {
+    ticks.push_back(t);
+    if (last - t < dt_us) break;  // (not t + dt_us > last: a corrupt timestamp near 2^64 would wrap)
+    while (next < imu.size() && imu.t_us(next) <= t) ++next;
+    t += dt_us;
+    if (next < imu.size() && imu.t_us(next) > t && imu.t_us(next) - ticks.back() > kMaxImuGapUs) {
+      char what[96];
+      std::snprintf(what, sizeof what, "sensor_combined gap of %.3f s after t = %.3f s: no ticks in it",
+                    static_cast<double>(imu.t_us(next) - ticks.back()) * 1e-6, static_cast<double>(ticks.back()) * 1e-6);
+      f->warnings.push_back(what);
+      t = imu.t_us(next);
+    }
+  }
+  return ticks;
+}
 
 void warn_streams(const Streams& s, const UlogFile& log, bool quad, bool pwm_assumed, double rate_hz,
                   ImportedFlight* f) {
@@ -383,7 +433,7 @@ ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
   const GeoOrigin origin = find_origin(s);
   const uint64_t dt_us = static_cast<uint64_t>(1e6 / f.loop_rate_hz + 0.5);
   TickBuilder builder(log, s, origin, opt.vehicle);
-  for (uint64_t t = s.imu.t_us(0); t <= s.imu.t_us(s.imu.size() - 1); t += dt_us) f.ticks.push_back(builder.build(t));
+  for (uint64_t t : tick_times(s.imu, dt_us, &f)) f.ticks.push_back(builder.build(t));
   f.warnings.push_back(std::string("local NED origin: ") + origin.source);
   warn_streams(s, log, opt.vehicle == ImportedVehicle::kQuad, builder.pwm_assumed(), f.loop_rate_hz, &f);
   warn_reader_findings(log, &f);

@@ -21,6 +21,10 @@ constexpr const char* kKnownTypes = "BFIMPQARDLCSO";
 // corrupt (or cyclic) definition, not a real uORB topic.
 constexpr size_t kMaxPayloadBytes = 65535;
 constexpr int kMaxNesting = 16;
+// The largest uORB topics have a few hundred leaves; far more is a corrupt definition, and a
+// hostile file must not make the reader build millions of column names.
+constexpr size_t kMaxLeavesPerTopic = 4096;
+constexpr size_t kMaxLeavesPerFile = 1u << 20;
 
 enum class Basic : uint8_t { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kInt64, kUint64, kFloat, kDouble, kBool, kChar };
 
@@ -179,7 +183,7 @@ class Flattener {
       } else {
         add_format(*nested, name + ".", depth + 1);
       }
-      if (layout_->size > kMaxPayloadBytes) layout_->ok = false;
+      if (layout_->size > kMaxPayloadBytes || layout_->leaves.size() > kMaxLeavesPerTopic) layout_->ok = false;
     }
   }
 
@@ -428,6 +432,8 @@ class Parser {
     } else {
       Flattener(f_.formats, &layout, &t.columns).add_format(it->second, "", 0);
     }
+    if (total_leaves_ + layout.leaves.size() > kMaxLeavesPerFile) layout.ok = false;
+    if (layout.ok) total_leaves_ += layout.leaves.size();
     if (!layout.ok) {
       t.columns.clear();
       layout = Layout{};
@@ -511,6 +517,7 @@ class Parser {
   bool in_data_ = false;
   uint64_t last_t_us_ = 0;
   size_t data_appended_at_ = SIZE_MAX;
+  size_t total_leaves_ = 0;
 };
 
 }  // namespace

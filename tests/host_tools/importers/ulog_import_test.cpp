@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,13 @@ const test::RecordingTap& square_flight() {
 
 const ImportedFlight& imported_square() {
   static const ImportedFlight f = [] {
-    const UlogFile log = parse_ulog(test::flight_to_ulog(square_flight()), "square.ulg");
+    const std::vector<uint8_t> bytes = test::flight_to_ulog(square_flight());
+    // The fuzz target's seed (tests/fuzz/CMakeLists.txt): RVP_ULOG_SEED_DIR=dir saves the file.
+    if (const char* dir = std::getenv("RVP_ULOG_SEED_DIR")) {
+      std::ofstream(std::string(dir) + "/quad_square.ulg", std::ios::binary)
+          .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    }
+    const UlogFile log = parse_ulog(bytes, "square.ulg");
     return import_px4(log, Px4ImportOptions{});
   }();
   return f;
@@ -269,6 +277,19 @@ TEST(Px4Import, ASlowImuIsHeldOnTheGridAndWarned) {
     EXPECT_EQ(f.ticks[k].frame.imu.gyro_body_radps[0], static_cast<float>(k / 2)) << k;
   }
   EXPECT_TRUE(has_warning(f, "sensor_combined logged at 200.0 Hz, held (zero-order) onto the 400.0 Hz"));
+}
+
+TEST(Px4Import, AnImuGapGetsNoTicksAndAWarning) {
+  UlogWriter w = imu_log();
+  w.add_logged(0, 0, "sensor_combined");
+  for (const uint64_t t0 : {uint64_t{1000000}, uint64_t{11000000}}) {  // 10 s without IMU (a corrupt stretch)
+    for (uint64_t i = 0; i < 40; ++i) w.data(0, UlogPayload().u64(t0 + 2500 * i).f32(1).f32(0).f32(0).f32(0).f32(0).f32(-9.81f));
+  }
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "gap.ulg"), {});
+  ASSERT_EQ(f.ticks.size(), 80u);  // not the 4000 the 10 s would hold
+  EXPECT_EQ(f.ticks[39].frame.t_us, 1097500u);
+  EXPECT_EQ(f.ticks[40].frame.t_us, 11000000u);
+  EXPECT_TRUE(has_warning(f, "sensor_combined gap of 9.90"));
 }
 
 TEST(Px4Import, PwmOutputsAreNormalisedWithTheVehiclesRange) {
