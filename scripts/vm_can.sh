@@ -6,7 +6,7 @@
 # (fetched once as a .deb, unpacked, never installed) with a tiny busybox initramfs that loads
 # can, can_raw, vcan (+ dependencies), then chroots into the HOST's root file system shared
 # read-only over virtio-9p, so host binaries run unchanged. The current directory is shared
-# read-write at the same path; /tmp and /run are fresh tmpfs in the guest. vcan0 and vcan1 are up.
+# read-write at the same path; /tmp and /run are fresh tmpfs in the guest. vcan0 and vcan1 are up; vcan2 exists but is down.
 #
 # Usage:  scripts/vm_can.sh COMMAND [ARGS...]    e.g. scripts/vm_can.sh build/host/tests/.../socketcan_port_test
 # Exit:   the command's own status; 77 = this machine cannot run the VM (a tool, the kernel
@@ -193,6 +193,7 @@ write_guest_script() {
     echo 'for i in vcan0 vcan1; do'
     echo '  { ip link add dev $i type vcan && ip link set $i up; } || { echo "VM_CAN_ENV: cannot create $i"; exit 0; }'
     echo 'done'
+    echo 'ip link add dev vcan2 type vcan || { echo "VM_CAN_ENV: cannot create vcan2"; exit 0; }'
     printf 'cd %q || { echo "VM_CAN_ENV: no working directory in the guest"; exit 0; }\n' "$PWD"
     printf '%q ' "$@"; echo
     echo 'echo $? > /run/vm_can/rc'

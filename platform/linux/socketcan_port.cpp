@@ -49,11 +49,22 @@ Status status_from_socket_errno(int e) noexcept {
   }
 }
 
+// A socket option every Linux kernel with CAN_RAW has, refused only by an emulator (qemu-user
+// 7.2 knows none of SOL_CAN_RAW's options nor SO_RXQ_OVFL and answers ENOPROTOOPT).
+enum class OptionResult : uint8_t { kSet, kNotEmulated, kFailed };
+
+OptionResult set_option(int fd, int level, int name, const void* value, socklen_t len) noexcept {
+  if (::setsockopt(fd, level, name, value, len) == 0) {
+    return OptionResult::kSet;
+  }
+  return errno == ENOPROTOOPT ? OptionResult::kNotEmulated : OptionResult::kFailed;
+}
+
 // Kernel filters for the data socket. The format flag and the RTR flag are always part of the
 // mask, so a standard filter never matches an extended frame (or the reverse) nor a remote frame.
-bool set_data_filters(int fd, const CanFilter* filters, uint32_t count) noexcept {
+OptionResult set_data_filters(int fd, const CanFilter* filters, uint32_t count) noexcept {
   if (count == 0) {
-    return true;  // the socket's default: one filter that accepts everything
+    return OptionResult::kSet;  // the socket's default: one filter that accepts everything
   }
   can_filter kf[SocketCanPort::kMaxFilters]{};
   for (uint32_t i = 0; i < count; ++i) {
@@ -61,15 +72,19 @@ bool set_data_filters(int fd, const CanFilter* filters, uint32_t count) noexcept
     kf[i].can_id = (filters[i].id & filters[i].mask) | fmt;
     kf[i].can_mask = filters[i].mask | CAN_EFF_FLAG | CAN_RTR_FLAG;
   }
-  return ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, kf, static_cast<socklen_t>(count * sizeof(can_filter))) == 0;
+  return set_option(fd, SOL_CAN_RAW, CAN_RAW_FILTER, kf, static_cast<socklen_t>(count * sizeof(can_filter)));
 }
 
 // The error socket receives no data frames (an empty filter list) and only the error classes
 // that change the bus state.
-bool make_error_only(int fd) noexcept {
+OptionResult make_error_only(int fd) noexcept {
   const can_err_mask_t err_mask = CAN_ERR_BUSOFF | CAN_ERR_CRTL | CAN_ERR_RESTARTED;
-  return ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, nullptr, 0) == 0 &&
-         ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) == 0;
+  const OptionResult r = set_option(fd, SOL_CAN_RAW, CAN_RAW_FILTER, nullptr, 0);
+  return r != OptionResult::kSet ? r : set_option(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask);
+}
+
+bool matches(const CanFilter& f, uint32_t id, bool extended) noexcept {
+  return f.extended == extended && (id & f.mask) == (f.id & f.mask);
 }
 
 bool valid_filters(const CanFilter* filters, uint32_t count) noexcept {
@@ -129,17 +144,42 @@ Status SocketCanPort::open(const char* ifname, const CanFilter* filters, uint32_
     return status_from_socket_errno(-err);
   }
   const int on = 1;
-  if (!set_data_filters(data, filters, filter_count) || !make_error_only(err) ||
-      ::setsockopt(data, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) {
+  const OptionResult filtered = set_data_filters(data, filters, filter_count);
+  const OptionResult errors_only = make_error_only(err);
+  const OptionResult counted = set_option(data, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);
+  if (filtered == OptionResult::kFailed || errors_only == OptionResult::kFailed || counted == OptionResult::kFailed) {
     ::close(data);
     ::close(err);
     return Status::kIoError;
   }
+  // Under an emulator without these options: filter in receive(), and drop the error socket (it
+  // would receive every data frame and no error frame), so state() stays kActive.
+  if (errors_only != OptionResult::kSet) {
+    ::close(err);
+  }
   data_fd_ = data;
-  error_fd_ = err;
+  error_fd_ = errors_only == OptionResult::kSet ? err : -1;
+  soft_filter_ = filtered != OptionResult::kSet;
+  full_support_ = filtered == OptionResult::kSet && errors_only == OptionResult::kSet && counted == OptionResult::kSet;
+  filter_count_ = static_cast<uint8_t>(filter_count);
+  for (uint32_t i = 0; i < filter_count; ++i) {
+    filters_[i] = filters[i];
+  }
   dropped_ = 0;
   state_ = hal::CanBusState::kActive;
   return Status::kOk;
+}
+
+bool SocketCanPort::accepted(uint32_t id, bool extended) const noexcept {
+  if (!soft_filter_ || filter_count_ == 0) {
+    return true;
+  }
+  for (uint32_t i = 0; i < filter_count_; ++i) {
+    if (matches(filters_[i], id, extended)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void SocketCanPort::close() noexcept {
@@ -231,8 +271,13 @@ bool SocketCanPort::receive(hal::CanFrame* out) noexcept {
     if (n != static_cast<ssize_t>(sizeof kf) || (kf.can_id & (CAN_ERR_FLAG | CAN_RTR_FLAG)) != 0) {
       continue;
     }
-    out->extended = (kf.can_id & CAN_EFF_FLAG) != 0;
-    out->id = kf.can_id & (out->extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+    const bool extended = (kf.can_id & CAN_EFF_FLAG) != 0;
+    const uint32_t id = kf.can_id & (extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+    if (!accepted(id, extended)) {
+      continue;
+    }
+    out->extended = extended;
+    out->id = id;
     out->len = kf.can_dlc > CAN_MAX_DLEN ? static_cast<uint8_t>(CAN_MAX_DLEN) : kf.can_dlc;
     std::memset(out->data, 0, sizeof out->data);
     std::memcpy(out->data, kf.data, out->len);

@@ -4,7 +4,7 @@
 //
 // Calling context: the one task that owns the port (the host offload client's thread, or the
 // offload task on the Cortex-A7). Not thread-safe. Nothing blocks except wait_readable().
-// RAM: ~40 B + two file descriptors; the frame buffers are the kernel's.
+// RAM: ~130 B (a copy of the filters) + two file descriptors; the frame buffers are the kernel's.
 //
 // Limits:
 //  - Classic CAN only (CAN FD is not enabled on the socket; remote (RTR) frames are skipped on
@@ -73,6 +73,12 @@ class SocketCanPort final : public hal::CanPort {
   // Also returns false when interrupted by a signal. Blocks yes (up to timeout_us).
   bool wait_readable(uint64_t timeout_us) noexcept;
 
+  // true when the kernel took every socket option: acceptance filters in the kernel, bus state
+  // from error frames, dropped() counted. false only under an emulator that lacks them (qemu-user
+  // 7.2: qemu-arm running the Cortex-A7 build): then filters apply in receive() (same frames
+  // delivered, more copies), state() is always kActive and dropped() always 0.
+  bool full_kernel_support() const noexcept { return full_support_; }
+
   // Frames the kernel dropped on the data socket because its buffer was full, cumulative since
   // open. The kernel reports drops with the next frame it queues, so this lags: it counts the
   // drops before the last frame receive() returned, not those after it.
@@ -80,10 +86,15 @@ class SocketCanPort final : public hal::CanPort {
 
  private:
   void drain_error_frames() const noexcept;
+  bool accepted(uint32_t id, bool extended) const noexcept;
 
   int data_fd_{-1};
   int error_fd_{-1};
   uint32_t dropped_{0};
+  CanFilter filters_[kMaxFilters]{};
+  uint8_t filter_count_{0};
+  bool soft_filter_{false};
+  bool full_support_{false};
   mutable hal::CanBusState state_{hal::CanBusState::kActive};
 };
 

@@ -5,14 +5,15 @@ rvp_add_gtest(platform_linux_file_block_device_test SOURCES file_block_device_te
 rvp_add_gtest(platform_linux_writer_thread_test SOURCES writer_thread_test.cpp
   LIBS rvp_platform_linux rvp_storage rvp_warnings Threads::Threads HOST_ONLY LABELS stress tsan)
 # SocketCAN: the plain binary skips where the interface is missing (this host's kernel has no CAN);
-# socketcan_port_vm runs it in a qemu guest with vcan0 (scripts/vm_can.sh, ~10 s under TCG; exit
+# socketcan_port_vm runs it in a qemu guest with vcan0 (scripts/vm_can.sh, ~15 s under TCG; exit
 # 77 = the machine cannot run the VM -> SKIP). One VM boot per suite: not repeated under sanitizers.
 rvp_add_gtest(platform_linux_socketcan_port_test SOURCES socketcan_port_test.cpp
   LIBS rvp_platform_linux rvp_warnings)
 if(RVP_IS_HOST AND NOT RVP_SANITIZE)
   add_test(NAME socketcan_port_vm
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/vm_can.sh $<TARGET_FILE:platform_linux_socketcan_port_test>)
-  set_tests_properties(socketcan_port_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS vm)
+  set_tests_properties(socketcan_port_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS vm
+    ENVIRONMENT RVP_CAN_REAL_KERNEL=1)
 endif()
 # CAN log offload end to end over real SocketCAN (storage/OFFLOAD.md): in the same kind of guest,
 # offload_server_linux serves a 0.5 MiB medium on vcan0 and `rvplayer offload pull` copies it,

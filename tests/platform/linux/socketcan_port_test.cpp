@@ -1,7 +1,8 @@
 // SocketCanPort on a real SocketCAN interface (RVP_CAN_IFACE, default vcan0): byte-exact exchange of
 // standard and extended frames, acceptance filters, non-blocking receive and send under a flood,
-// bus-state tracking from error frames. Without the interface (a kernel without CAN, as on the
-// build host) those tests skip; scripts/vm_can.sh runs this binary in a guest that has vcan0.
+// bus-state tracking from error frames; and send on an interface that is down (RVP_CAN_DOWN_IFACE,
+// default vcan2). Without the interfaces (a kernel without CAN, as on the build host) those tests
+// skip; scripts/vm_can.sh runs this binary in a guest that has them.
 // Argument checks, a missing interface and the state machine run everywhere.
 #include "platform/linux/socketcan_port.hpp"
 
@@ -9,6 +10,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <net/if.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -50,6 +52,25 @@ void expect_same(const CanFrame& a, const CanFrame& b) {
   for (uint8_t i = a.len; i < 8; ++i) {
     EXPECT_EQ(b.data[i], 0u) << "bytes past len must not carry stale data";
   }
+}
+
+bool interface_is_up(const char* name) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  ifreq req{};
+  std::strncpy(req.ifr_name, name, IFNAMSIZ - 1);
+  const bool up = fd >= 0 && ::ioctl(fd, SIOCGIFFLAGS, &req) == 0 && (req.ifr_flags & IFF_UP) != 0;
+  if (fd >= 0) ::close(fd);
+  return up;
+}
+
+// true when `p` has the kernel's filters, error frames and drop counts. Only an emulator lacks them
+// (qemu-arm running the Cortex-A7 build); where the ctest says the kernel is real
+// (RVP_CAN_REAL_KERNEL=1, the VM entry) their absence is a failure, not a reason to skip.
+bool full_support(const SocketCanPort& p) {
+  if (p.full_kernel_support()) return true;
+  const char* real = std::getenv("RVP_CAN_REAL_KERNEL");
+  EXPECT_FALSE(real != nullptr && real[0] == '1') << "a real kernel refused a CAN socket option";
+  return false;
 }
 
 // Waits for and takes one frame; false if none arrived in kWaitUs.
@@ -217,6 +238,9 @@ TEST_F(OnInterface, FloodWithoutReadingDropsButNeverBlocks) {
   RecordProperty("received", static_cast<int>(received));
   EXPECT_GT(received, 0u);
   EXPECT_TRUE(received < accepted || refused > 0) << "neither a drop nor kNoSpace: the flood was too small";
+  if (!full_support(b_)) {
+    GTEST_SKIP() << "emulated sockets count no drops";
+  }
   EXPECT_LE(received + b_.dropped(), accepted);
   if (received < accepted) {
     EXPECT_GT(b_.dropped(), 0u) << "frames were lost but dropped() did not count them";
@@ -264,6 +288,9 @@ CanBusState settle(const SocketCanPort& p, CanBusState want) {
 }
 
 TEST_F(OnInterface, ErrorFramesDriveStateAndAreNeverReceived) {
+  if (!full_support(a_)) {
+    GTEST_SKIP() << "emulated sockets deliver no error frames";
+  }
   ErrorInjector inj(iface());
   ASSERT_TRUE(inj.ok());
   EXPECT_EQ(a_.state(), CanBusState::kActive);
@@ -284,6 +311,20 @@ TEST_F(OnInterface, ErrorFramesDriveStateAndAreNeverReceived) {
   ASSERT_TRUE(take(b_, &got));
   expect_same(after, got);
   EXPECT_FALSE(b_.receive(&got));
+}
+
+// An interface that exists but is down (vm_can.sh makes vcan2 so): open works, send is kIoError.
+TEST(SocketCanPortDown, SendOnADownInterfaceIsIoError) {
+  const char* env = std::getenv("RVP_CAN_DOWN_IFACE");
+  const char* name = env != nullptr && env[0] != '\0' ? env : "vcan2";
+  SocketCanPort p;
+  const Status s = p.open(name);
+  if (s != Status::kOk || interface_is_up(name)) {
+    GTEST_SKIP() << "no CAN interface '" << name << "' that is down (" << to_string(s) << ")";
+  }
+  EXPECT_EQ(p.send(make_frame(0x55, false, 2, 1)), Status::kIoError);
+  CanFrame f;
+  EXPECT_FALSE(p.receive(&f));
 }
 
 }  // namespace
