@@ -346,6 +346,49 @@ TEST(Px4Import, UnmappedModesAndTopicsAreNamedInTheWarnings) {
   EXPECT_TRUE(has_warning(f, "no mission_result or navigator_mission_item"));
 }
 
+TEST(Px4Import, ARoverGetsFiftyHertzTicksThrottleSteeringAndRoverModes) {
+  UlogWriter w = imu_log();
+  w.format("actuator_motors:uint64_t timestamp;float[12] control;");
+  w.format("actuator_servos:uint64_t timestamp;float[8] control;");
+  w.format("vehicle_local_position:uint64_t timestamp;float x;float y;float z;float vx;float vy;float vz;");
+  w.param_float("NAV_ACC_RAD", 3.0f);     // -> WP_RADIUS 3 m (ours: 2)
+  w.param_float("MPC_XY_CRUISE", 3.0f);   // a multicopter parameter: unmapped for a rover
+  add_imu_samples(&w, 400, 400);           // 1 s of IMU
+  w.add_logged(0, 1, "vehicle_status");
+  w.add_logged(0, 3, "actuator_motors");
+  w.add_logged(0, 4, "actuator_servos");
+  w.add_logged(0, 5, "vehicle_local_position");
+  w.data(1, UlogPayload().u64(1000000).u8(4).u8(1));  // AUTO_LOITER = HOLD
+  w.data(1, UlogPayload().u64(1500000).u8(3).u8(2));  // AUTO_MISSION, armed
+  UlogPayload m;
+  m.u64(1200000).f32(0.4f);
+  for (int i = 1; i < 12; ++i) m.f32(0);
+  w.data(3, m);
+  UlogPayload sv;
+  sv.u64(1200000).f32(-0.25f);
+  for (int i = 1; i < 8; ++i) sv.f32(0);
+  w.data(4, sv);
+  w.data(5, UlogPayload().u64(1000000).f32(1).f32(2).f32(-3).f32(0.5f).f32(0).f32(-0.2f));
+  Px4ImportOptions opt;
+  opt.vehicle = ImportedVehicle::kRover;
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "rover.ulg"), opt);
+  EXPECT_EQ(f.loop_rate_hz, 50.0);
+  ASSERT_EQ(f.ticks.size(), 50u);  // 1 s .. 1.98 s at 20 ms
+  const ImportedTick& last = f.ticks.back();
+  EXPECT_FLOAT_EQ(last.command.motor[0], 0.4f);   // throttle
+  EXPECT_FLOAT_EQ(last.command.motor[1], -0.25f);  // steering
+  EXPECT_FLOAT_EQ(last.estimate.pos_ned_m[0], 1.0f);
+  EXPECT_EQ(last.estimate.pos_ned_m[2], 0.0f);  // the rover's state has no height
+  const std::vector<Event> ev = of_kinds(f.events, {EventKind::kModeChange, EventKind::kArm, EventKind::kParamSet});
+  ASSERT_EQ(ev.size(), 4u);
+  EXPECT_STREQ(ev[0].param_set.name, "WP_RADIUS");
+  EXPECT_EQ(ev[1].mode_change.new_mode, 4);   // HOLD
+  EXPECT_EQ(ev[2].mode_change.new_mode, 10);  // AUTO
+  EXPECT_TRUE(ev[3].arm.armed);
+  EXPECT_NE(std::find(f.unmapped_params.begin(), f.unmapped_params.end(), "MPC_XY_CRUISE=3 initial"),
+            f.unmapped_params.end());
+}
+
 TEST(Px4Import, ALogWithoutImuIsRefused) {
   UlogWriter w = imu_log();
   w.add_logged(0, 2, "cpuload");
