@@ -65,3 +65,19 @@ target_link_libraries(offload_frames_fuzz PRIVATE rvp_storage rvp_platform_linux
 target_include_directories(offload_frames_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(offload_frames_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(offload_frames_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# PX4 ULog files (host_tools/importers: ulog_reader + the px4_* import and its report). Corpus:
+# `RVP_ULOG_SEED_DIR=corpus host_tools_importers_ulog_import_test` writes a fieldsim flight as a
+# ULog there; cut it, e.g. `head -c 8192 corpus/quad_square.ulg > corpus/q8k && rm corpus/quad_square.ulg`.
+add_executable(ulog_fuzz ulog_fuzz.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/ulog_reader.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/px4_series.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/px4_param_map.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/px4_mode_map.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/px4_events.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/px4_import.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/px4_import_report.cpp)
+target_link_libraries(ulog_fuzz PRIVATE rvp_core rvp_platform_linux)
+target_include_directories(ulog_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(ulog_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(ulog_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
