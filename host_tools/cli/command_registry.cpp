@@ -13,11 +13,12 @@ const Command& profile_command();
 const Command& replay_command();
 const Command& diagnose_command();
 const Command& offload_command();
+const Command& import_command();
 
 const std::vector<const Command*>& commands() {
   static const std::vector<const Command*> all = {&fly_command(), &eval_command(), &log_command(), &sysid_command(),
                                                   &profile_command(), &replay_command(), &diagnose_command(),
-                                                  &offload_command()};
+                                                  &offload_command(), &import_command()};
   return all;
 }
 

@@ -2,6 +2,7 @@
 #include "host_tools/importers/ardupilot_import.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -90,8 +91,9 @@ PwmScaling pwm_scaling(const ParamValues& p, ImportedVehicle v, std::vector<std:
   s.mot_min_us = param_or(p, "MOT_PWM_MIN", 1000.0f, &def);
   s.mot_max_us = param_or(p, "MOT_PWM_MAX", 2000.0f, &def);
   if (def) {
-    warnings.push_back("MOT_PWM_MIN/MAX unset in the log: motors normalised with " + std::to_string(int(s.mot_min_us)) +
-                       "/" + std::to_string(int(s.mot_max_us)) + " us");
+    char range[64];
+    std::snprintf(range, sizeof range, "%g/%g us", static_cast<double>(s.mot_min_us), static_cast<double>(s.mot_max_us));
+    warnings.push_back(std::string("MOT_PWM_MIN/MAX unset in the log: motors normalised with ") + range);
   }
   return s;
 }

@@ -22,9 +22,17 @@ double degrees(const df::MessageView& m, const char* label) {
   return (c == 'i' || c == 'I') ? v * 1e-7 : v;
 }
 
+// Integer fields (instances, ids, counts) of any numeric type; a value an int cannot hold (a
+// damaged or misdeclared field) is the fallback, never an out-of-range conversion.
 int as_int(const df::MessageView& m, const char* label, int fallback = 0) {
   const double v = m.get(label, fallback);
-  return std::isfinite(v) ? static_cast<int>(v) : fallback;
+  return std::isfinite(v) && std::fabs(v) < 2.0e9 ? static_cast<int>(v) : fallback;
+}
+
+// TimeUS as an unsigned count, or -1 (absent, negative, non-finite, beyond 2^63).
+double time_field_us(const df::MessageView& m, const char* label) {
+  const double v = m.get(label, -1.0);
+  return std::isfinite(v) && v >= 0.0 && v < 9.2e18 ? v : -1.0;
 }
 
 float as_float(const df::MessageView& m, const char* label, float fallback = 0.0f) {
@@ -42,10 +50,10 @@ class Collector {
 
  private:
   uint64_t time_of(const df::MessageView& m) {
-    const double us = m.get("TimeUS", -1.0);
+    const double us = time_field_us(m, "TimeUS");
     if (us >= 0.0) return static_cast<uint64_t>(us);
-    const double ms = m.get("TimeMS", -1.0);
-    if (ms >= 0.0) return static_cast<uint64_t>(ms * 1000.0);
+    const double ms = time_field_us(m, "TimeMS");
+    if (ms >= 0.0 && ms < 9.2e15) return static_cast<uint64_t>(ms * 1000.0);
     if (m.name() != "FMT") ++s_.messages_without_time;
     return t_us_;
   }
