@@ -10,10 +10,11 @@
 //  - Classic CAN only (CAN FD is not enabled on the socket; remote (RTR) frames are skipped on
 //    receive: hal::CanFrame cannot represent them and the offload protocol does not use them).
 //  - Receive buffer: the socket's SO_RCVBUF (net.core.rmem_default, 208 KiB on Debian). Each
-//    frame costs a whole sk_buff (~0.5-1 KiB of buffer accounting), so only several hundred
-//    frames fit. When the reader is slower than the bus the kernel DROPS the newest frames: no
-//    error is reported on receive(), only dropped() grows (SO_RXQ_OVFL, see there). The protocol above must
-//    recover from lost frames (it has to anyway: CAN loses frames on bus-off).
+//    frame costs a whole sk_buff in its accounting, so few frames fit: 278 (~770 B each) on
+//    Debian's 6.1 x86-64 kernel, measured by the flood test. When the reader is slower than the
+//    bus the kernel DROPS the newest frames: receive() reports no error, only dropped() grows
+//    (SO_RXQ_OVFL, see there). The protocol above must recover from lost frames (it has to
+//    anyway: CAN loses frames on bus-off).
 //  - Transmit: send() never waits. kNoSpace when the socket's send buffer (SO_SNDBUF) is full or
 //    the interface's qdisc queue (txqueuelen, 10 frames by default on real CAN hardware) refuses
 //    the frame (ENOBUFS); the caller retries later. A virtual vcan has no queue and never
@@ -23,8 +24,9 @@
 //  - Bus state: tracked from error frames (CAN_ERR_BUSOFF, CAN_ERR_CRTL_{RX,TX}_PASSIVE,
 //    CAN_ERR_CRTL_ACTIVE, CAN_ERR_RESTARTED). Recovery from bus-off is the driver's: configure the
 //    interface with `ip link set can0 type can restart-ms 100`, or it stays bus-off until
-//    restarted by hand. If more error frames arrive than the error socket buffers between two
-//    calls, the oldest transitions are lost; the state then follows the newest that was kept.
+//    restarted by hand. The subscribed classes come only on state changes, so the error
+//    socket's buffer (the same ~278 frames) holds many transitions between two state()/send()
+//    calls; were it ever to overflow, the newest transitions would be lost and state() stale.
 #pragma once
 #include <cstdint>
 
