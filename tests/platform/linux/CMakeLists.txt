@@ -17,10 +17,15 @@ if(RVP_IS_HOST AND NOT RVP_SANITIZE)
 endif()
 # CAN log offload end to end over real SocketCAN (storage/OFFLOAD.md): in the same kind of guest,
 # offload_server_linux serves a 0.5 MiB medium on vcan0 and `rvplayer offload pull` copies it,
-# interrupted and resumed, then fresh; byte-identical (offload_vm_guest.sh).
+# interrupted and resumed, then fresh; byte-identical (offload_vm_guest.sh). The Cortex-A7 build
+# of the server (under qemu-arm in the guest) serves it too when the cross trees are built.
 if(RVP_IS_HOST AND NOT RVP_SANITIZE)
+  set(_a7_offload_server "")
+  if(RVP_CROSS_TARGETS)
+    set(_a7_offload_server ${RVP_A7_BINARY_DIR}/platform/linux/offload_server_linux)
+  endif()
   add_test(NAME offload_socketcan_vm
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/vm_can.sh ${CMAKE_CURRENT_SOURCE_DIR}/offload_vm_guest.sh
-      $<TARGET_FILE:rvplayer> $<TARGET_FILE:offload_server_linux>)
+      $<TARGET_FILE:rvplayer> $<TARGET_FILE:offload_server_linux> ${_a7_offload_server})
   set_tests_properties(offload_socketcan_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS vm)
 endif()
