@@ -14,7 +14,8 @@ add_executable(rvplayer
   diagnose_command.cpp
   offload_command.cpp
   import_command.cpp
+  import_px4.cpp
   log_input_loading.cpp
   attack_eval.cpp
 )
-target_link_libraries(rvplayer PRIVATE rvp_importer_dataflash rvp_offload rvp_diagnosis_report rvp_replay_eval rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)
+target_link_libraries(rvplayer PRIVATE rvp_importer_dataflash rvp_importer_ulog rvp_offload rvp_diagnosis_report rvp_replay_eval rvp_onboard_log rvp_sysid rvp_report rvp_fieldsim rvp_core rvp_platform_linux rvp_proto_host rvp_eigen rvp_warnings)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "host_tools/cli/command.hpp"
+#include "host_tools/cli/import_px4.hpp"
 #include "host_tools/importers/ardupilot_import.hpp"
 #include "host_tools/logfile/model_file.hpp"
 
@@ -56,8 +57,11 @@ void import_help(std::ostream& out) {
          "Imports another autopilot's own flight log into RVPlayer's on-board log format.\n"
          "formats:\n"
          "  ardupilot  ArduPilot DataFlash .bin (ArduCopter, ArduRover)\n"
+         "  px4        PX4 ULog .ulg (multicopter; --rover for a rover)\n"
          "`rvplayer import FORMAT --help` says what is taken from which message.\n\n";
   ardupilot_help(out);
+  out << "\n";
+  import_px4_help(out);
 }
 
 struct Args {
@@ -145,6 +149,8 @@ int run_ardupilot(const Args& a) {
   return kExitOk;
 }
 
+int run_px4(const Args& a) { return import_px4_run(a.file, a.model, a.out, a.rover); }
+
 struct Format {
   const char* name;
   void (*help)(std::ostream& out);
@@ -153,6 +159,7 @@ struct Format {
 
 const Format kFormats[] = {
     {"ardupilot", ardupilot_help, run_ardupilot},
+    {"px4", import_px4_help, run_px4},
 };
 
 int import_run(const std::vector<std::string>& args) {
@@ -181,8 +188,8 @@ int import_run(const std::vector<std::string>& args) {
 }  // namespace
 
 const Command& import_command() {
-  static const Command c{"import", "import another autopilot's log (ArduPilot .bin) as an onboard.rvlog", import_help,
-                         import_run};
+  static const Command c{"import", "import another autopilot's log (ArduPilot .bin, PX4 .ulg) as an onboard.rvlog",
+                         import_help, import_run};
   return c;
 }
 
