@@ -25,6 +25,9 @@ constexpr int kMaxNesting = 16;
 // hostile file must not make the reader build millions of column names.
 constexpr size_t kMaxLeavesPerTopic = 4096;
 constexpr size_t kMaxLeavesPerFile = 1u << 20;
+// A data message may be this much longer than its format (alignment a future logger might add)
+// before its size field is taken for corrupt.
+constexpr size_t kDataSlackBytes = 8;
 
 enum class Basic : uint8_t { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kInt64, kUint64, kFloat, kDouble, kBool, kChar };
 
@@ -460,9 +463,12 @@ class Parser {
     }
     UlogTopic& t = f_.topics[it->second];
     const Layout& layout = layouts_[it->second];
-    ++t.messages;
     const uint8_t* body = p + 2;
     const size_t body_n = n - 2;
+    // PX4 writes exactly its format's bytes (less the trailing padding): a message much longer
+    // is a corrupt size field, and what it would swallow are the messages after it.
+    if (layout.ok && body_n > layout.size + kDataSlackBytes) return false;
+    ++t.messages;
     if (layout.ok && layout.timestamp_leaf >= 0) {
       const Leaf& ts = layout.leaves[static_cast<size_t>(layout.timestamp_leaf)];
       if (ts.offset + 8 <= body_n) last_t_us_ = load_le<uint64_t>(body + ts.offset);

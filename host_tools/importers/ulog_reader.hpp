@@ -16,7 +16,8 @@
 // Robustness (a log from a crashed vehicle is the normal case here):
 //   - a last message cut off by the end of the file: dropped, `truncated_at` set;
 //   - a message that cannot be valid (a type byte that is no letter, a size running past the end
-//     of the file while data follows, a payload too short for its type): reading resumes after
+//     of the file while data follows, a payload too short for its type, a data message more than
+//     8 bytes longer than its format): reading resumes after
 //     the next sync message (S) if there is one, `resyncs` counted with their offsets; with none
 //     the rest of the file is counted as unread;
 //   - a letter type this reader does not know: skipped by its size, counted per type;
@@ -89,7 +90,7 @@ struct UlogStats {
   std::map<int, uint64_t> unknown_types;  // letter types this reader does not know
   uint64_t data_unknown_msg_id = 0;
   uint64_t data_short = 0;  // shorter than the format (leaves NaN)
-  uint64_t data_long = 0;   // longer than the format (extra bytes ignored)
+  uint64_t data_long = 0;   // longer than the format by <= 8 bytes (extra bytes ignored)
   uint64_t bad_formats = 0;  // F messages that do not parse
   std::vector<uint64_t> resync_offsets;  // where a corrupt message was found
   uint64_t skipped_bytes = 0;            // between a corrupt message and the sync after it

@@ -36,7 +36,7 @@ N=$(sed -n 's/^events (\([0-9]*\)):$/\1/p' "$WORK/imp/import_report.txt")
 [ "${N:-0}" -gt 5 ] || fail "events imported: '$N'"
 grep -Eq "^event +$N " "$WORK/stats.txt" || fail "events in the log, want $N: $(grep event "$WORK/stats.txt")"
 
-head -c 300001 "$ULG" > "$WORK/torn.ulg"  # one byte into a message header
+head -c 300001 "$ULG" > "$WORK/torn.ulg"  # ends inside a message
 "$RVP" import px4 "$WORK/torn.ulg" --model "$WORK/quad.model" --out "$WORK/torn" > "$WORK/torn.txt" \
   || fail "torn import exited $?"
 grep -q "torn message at byte" "$WORK/torn/import_report.txt" || fail "tear not reported"

@@ -113,6 +113,7 @@ class FlightUlogWriter {
 
   void tick(uint64_t k, const RecordedTick& t) {
     const uint64_t ts = kBootUs + t.frame.t_us;
+    if (k % 400 == 0) w.sync();  // PX4's logger writes one about every second: a reader resyncs there
     UlogPayload imu;
     imu.u64(ts);
     for (float g : t.frame.imu.gyro_body_radps) imu.f32(g);

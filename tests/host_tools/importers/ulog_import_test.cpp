@@ -174,6 +174,34 @@ TEST(Px4Import, TheFlightsModeArmingAndMissionEventsComeBackAtTheirTimes) {
             f.unmapped_params.end());
 }
 
+// Offsets of the messages of a ULog image (after the 16-byte header).
+std::vector<size_t> message_offsets(const std::vector<uint8_t>& b) {
+  std::vector<size_t> out;
+  for (size_t p = 16; p + 3 <= b.size(); p += 3u + b[p] + 256u * b[p + 1]) out.push_back(p);
+  return out;
+}
+
+TEST(Px4Import, ACorruptMessageMidFlightCostsOnlyTheStretchToTheNextSync) {
+  std::vector<uint8_t> bytes = test::flight_to_ulog(square_flight());
+  const std::vector<size_t> msgs = message_offsets(bytes);
+  const size_t bad = msgs[msgs.size() / 2];
+  bytes[bad] = 0xFF;  // its size now runs 64 KiB on, through the following messages
+  bytes[bad + 1] = 0xFF;
+  const UlogFile log = parse_ulog(bytes, "corrupt.ulg");
+  ASSERT_EQ(log.stats.resync_offsets.size(), 1u);
+  EXPECT_EQ(log.stats.resync_offsets[0], bad);
+  const ImportedFlight f = import_px4(log, Px4ImportOptions{});
+  EXPECT_TRUE(has_warning(f, "corrupt message at byte " + std::to_string(bad)));
+  const auto& orig = square_flight().ticks;
+  // At most the second up to the next sync message is lost; the ticks around it are the flight's.
+  EXPECT_GE(f.ticks.size(), orig.size() - 400);
+  EXPECT_LE(f.ticks.size(), orig.size());  // a gap under 0.5 s is held over, not cut out
+  const ImportedTick& last = f.ticks.back();
+  EXPECT_EQ(last.frame.t_us, FlightUlogWriter::kBootUs + orig.back().frame.t_us);
+  EXPECT_EQ(last.frame.imu.accel_body_mps2[2], orig.back().frame.imu.accel_body_mps2[2]);
+  EXPECT_EQ(of_kinds(f.events, {EventKind::kArm}).size(), 2u);
+}
+
 TEST(Px4Import, TheOnboardLogOfAnImportedFlightDecodesWithItsEvents) {
   const ImportedFlight& f = imported_square();
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rvp_ulog_import_test";

@@ -199,6 +199,22 @@ TEST(UlogReader, ACorruptSizeResyncsAtTheNextSyncMessage) {
   EXPECT_EQ(f.stats.truncated_at, -1);
 }
 
+TEST(UlogReader, ADataMessageFarLongerThanItsFormatIsCorruptNotSwallowing) {
+  UlogWriter w = pos_log(2);
+  const size_t bad = w.bytes.size();
+  w.data(3, UlogPayload().u64(1200).f32(2.0f));
+  for (int i = 0; i < 3; ++i) w.data(3, UlogPayload().u64(1250).f32(9.0f));  // would be swallowed
+  w.sync();
+  w.data(3, UlogPayload().u64(1300).f32(3.0f));
+  w.bytes[bad] = 40;  // 40 payload bytes: inside the file, 28 more than pos' 12 + msg_id
+  const UlogFile f = parse_ulog(w.bytes, "long.ulg");
+  ASSERT_EQ(f.stats.resync_offsets.size(), 1u);
+  EXPECT_EQ(f.stats.resync_offsets[0], bad);
+  const UlogTopic* t = f.topic("pos");
+  ASSERT_EQ(t->samples.size(), 3u);  // the two before, the one after the sync
+  EXPECT_EQ(value(*t, 2, "x"), 3.0);
+}
+
 TEST(UlogReader, GarbageWithoutASyncLeavesTheRestUnreadAndSaysWhere) {
   UlogWriter w = pos_log(2);
   const size_t bad = w.bytes.size();
