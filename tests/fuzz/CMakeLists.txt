@@ -66,6 +66,19 @@ target_include_directories(offload_frames_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(offload_frames_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(offload_frames_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 
+# ArduPilot DataFlash logs (host_tools/importers: dataflash_reader + the ardupilot_* import).
+# Corpus: any .bin, e.g. one written by the importer test's fixture writer.
+add_executable(dataflash_fuzz dataflash_fuzz.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/dataflash_reader.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/ardupilot_streams.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/ardupilot_events.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/ardupilot_ticks.cpp
+  ${CMAKE_SOURCE_DIR}/host_tools/importers/ardupilot_import.cpp)
+target_link_libraries(dataflash_fuzz PRIVATE rvp_core rvp_platform_linux)
+target_include_directories(dataflash_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(dataflash_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(dataflash_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
 # PX4 ULog files (host_tools/importers: ulog_reader + the px4_* import and its report). Corpus:
 # `RVP_ULOG_SEED_DIR=corpus host_tools_importers_ulog_import_test` writes a fieldsim flight as a
 # ULog there; cut it, e.g. `head -c 8192 corpus/quad_square.ulg > corpus/q8k && rm corpus/quad_square.ulg`.
