@@ -160,9 +160,13 @@ class Parser {
           stats_.torn_tail_bytes = b_.size() - pos;
           break;
         }
-        handle(pos);
-        pos += len;
-        continue;
+        if (followed_by_message(pos + len)) {
+          handle(pos);
+          pos += len;
+          continue;
+        }
+        // Bytes that are no message follow: whatever overwrote them may have torn this one too
+        // (DataFlash has no checksum), so it goes with the garbage rather than into the flight.
       }
       if (header_bytes(pos)) ++stats_.unknown_type_headers;
       const size_t next = resync(pos + 1);
@@ -177,15 +181,18 @@ class Parser {
  private:
   bool header_bytes(size_t p) const { return p + kHeaderBytes <= b_.size() && b_[p] == kHead1 && b_[p + 1] == kHead2; }
   bool known_header(size_t p) const { return header_bytes(p) && defined_[b_[p + 2]]; }
+  // A header (of any type, or its first bytes at the very end) or the end of the file at p.
+  bool followed_by_message(size_t p) const {
+    if (p >= b_.size()) return true;
+    return b_[p] == kHead1 && (p + 1 == b_.size() || b_[p + 1] == kHead2);
+  }
 
   // The next position where a plausible message starts: a known header whose message ends at the
   // end of the file or right before another header (or is the torn last one).
   size_t resync(size_t from) const {
     for (size_t q = from; q + kHeaderBytes <= b_.size(); ++q) {
       if (!known_header(q)) continue;
-      const size_t end = q + formats_[b_[q + 2]].length;
-      if (end >= b_.size()) return q;
-      if (end + 1 < b_.size() && b_[end] == kHead1 && b_[end + 1] == kHead2) return q;
+      if (followed_by_message(q + formats_[b_[q + 2]].length)) return q;
     }
     return b_.size();
   }

@@ -12,7 +12,9 @@
 // Damage a real card shows, and what the reader does about it (counted in ReadStats):
 //   - garbage between messages (a half-written sector, a reused card): bytes are skipped up to
 //     the next header whose type has a FMT and whose message fits, followed by another header or
-//     the end of the file (two consistent headers in a row make a false sync unlikely);
+//     the end of the file (two consistent headers in a row make a false sync unlikely). The
+//     message right before garbage is skipped with it: DataFlash has no checksum, and the damage
+//     that wrote the garbage may have begun inside it;
 //   - a header of a type no FMT defined: skipped like garbage (its length is unknown);
 //   - a FMT whose length disagrees with its format string: its messages are framed by the
 //     declared length but not decoded (bad_length_messages);

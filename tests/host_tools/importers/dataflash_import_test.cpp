@@ -233,6 +233,32 @@ TEST(DataflashImport, FileImportIsTheByteImport) {
   fs::remove_all(dir);
 }
 
+// A card's damage in the middle of a flight (a stale block written over half a message and the
+// start of the next ones) costs the damaged stretch only: same tick grid, the same events, the
+// samples of that stretch held, and a warning saying how many bytes were skipped and where.
+TEST(DataflashImport, GarbageMidFlightCostsOnlyTheDamagedStretch) {
+  const Flown& f = quad_flight();
+  std::vector<uint8_t> bin = f.bin;
+  const size_t at = bin.size() / 2 + 17;  // not on a message boundary
+  for (size_t i = at; i < at + 4096; ++i) bin[i] = 0xFF;
+  const ArdupilotImport imp = import_ardupilot(bin, "damaged.bin", {});
+  EXPECT_EQ(imp.flight.ticks.size(), f.rec.ticks.size());
+  const std::vector<core::Event> want = flown_events(f.rec);
+  ASSERT_EQ(imp.flight.events.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) expect_same_event(imp.flight.events[i], want[i], i);
+  EXPECT_EQ(imp.read.garbage_runs, 1u);
+  EXPECT_GE(imp.read.garbage_bytes, 4096u);
+  EXPECT_LT(imp.read.garbage_bytes, 4096u + 200u);  // + the torn message and the next one's start
+  EXPECT_LE(imp.read.first_garbage_offset, at);  // the overwritten message is not decoded
+  EXPECT_GT(imp.read.first_garbage_offset + 100, at);
+  const auto& ws = imp.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& w) { return w.find("were skipped") != std::string::npos; }));
+  // Only the stretch's IMU samples are lost: about 4 KiB of a 400 Hz log of ~49 bytes per tick.
+  const size_t imu_read = imp.streams.imu.size();
+  EXPECT_LT(f.rec.ticks.size() - imu_read, 100u);
+  EXPECT_GT(f.rec.ticks.size() - imu_read, 0u);
+}
+
 TEST(DataflashImport, RoverFlightIsDetectedAndItsThrottleAndSteeringImported) {
   const Flown f = fly_and_write("rover_square.txtpb", core::Vehicle::kRover);
   if (const char* keep = std::getenv("RVP_DATAFLASH_FIXTURE_DIR")) write_file(std::string(keep) + "/rover_square.bin", f.bin);

@@ -107,6 +107,7 @@ TEST(DataflashReader, TornLastMessageIsCountedAndEarlierOnesKept) {
 TEST(DataflashReader, GarbageBetweenMessagesIsSkippedAndCounted) {
   DataflashWriter w = with_seq_type();
   for (int i = 0; i < 3; ++i) w.write(kSeq, {uint64_t(i), i});
+  const uint64_t seq_bytes = DataflashWriter::length_of("QI");
   const uint64_t garbage_at = w.bytes().size();
   // A stale half sector, with a false header of a known type in it that no second header follows.
   std::vector<uint8_t> junk(300, 0xFF);
@@ -116,10 +117,11 @@ TEST(DataflashReader, GarbageBetweenMessagesIsSkippedAndCounted) {
   w.raw(junk);
   for (int i = 3; i < 6; ++i) w.write(kSeq, {uint64_t(i), i});
   const Collected c = read_seq(w.bytes());
-  EXPECT_EQ(c.seq, range(0, 6));
-  EXPECT_EQ(c.stats.garbage_bytes, 300u);
+  // SEQ 2, right before the garbage, may be torn by it (no checksum to tell): skipped with it.
+  EXPECT_EQ(c.seq, (std::vector<double>{0, 1, 3, 4, 5}));
+  EXPECT_EQ(c.stats.garbage_bytes, 300u + seq_bytes);
   EXPECT_EQ(c.stats.garbage_runs, 1u);
-  EXPECT_EQ(c.stats.first_garbage_offset, garbage_at);
+  EXPECT_EQ(c.stats.first_garbage_offset, garbage_at - seq_bytes);
 }
 
 TEST(DataflashReader, MessageOfATypeWithoutFmtIsSkippedAndCounted) {
