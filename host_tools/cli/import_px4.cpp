@@ -23,13 +23,14 @@ std::string summary(const imp::UlogFile& log, const imp::ImportedFlight& f) {
   for (const auto& e : f.events) ++n[e.kind];
   using K = rvp::core::EventKind;
   const double s = static_cast<double>(f.ticks.back().frame.t_us - f.ticks.front().frame.t_us) * 1e-6;
-  return std::string(f.vehicle == imp::ImportedVehicle::kRover ? "rover" : "quad") + ", " + std::to_string(log.topics.size()) +
-         " topics, " + std::to_string(f.ticks.size()) + " ticks (" + std::to_string(static_cast<int>(s + 0.5)) + " s at " +
-         std::to_string(static_cast<int>(f.loop_rate_hz)) + " Hz), " + std::to_string(f.events.size()) + " events (" +
-         std::to_string(n[K::kParamSet]) + " parameter sets, " + std::to_string(n[K::kModeChange]) + " mode changes, " +
-         std::to_string(n[K::kArm]) + " arming, " + std::to_string(n[K::kMissionItem] + n[K::kMissionCurrent]) +
-         " mission), " + std::to_string(f.unmapped_params.size()) + " unmapped parameter values, " +
-         std::to_string(f.warnings.size()) + " warnings";
+  return std::string(f.vehicle == imp::ImportedVehicle::kRover ? "rover" : "quad") + ", " +
+         std::to_string(log.topics.size()) + " topics, " + std::to_string(f.ticks.size()) + " ticks (" +
+         std::to_string(static_cast<int>(s + 0.5)) + " s at " + std::to_string(static_cast<int>(f.loop_rate_hz)) +
+         " Hz), " + std::to_string(f.events.size()) + " events (" + std::to_string(n[K::kParamSet]) +
+         " parameter sets, " + std::to_string(n[K::kModeChange]) + " mode changes, " + std::to_string(n[K::kArm]) +
+         " arming, " + std::to_string(n[K::kMissionItem] + n[K::kMissionCurrent]) + " mission), " +
+         std::to_string(f.unmapped_params.size()) + " unmapped parameter values, " + std::to_string(f.warnings.size()) +
+         " warnings";
 }
 
 }  // namespace
@@ -59,8 +60,8 @@ void import_px4_help(std::ostream& out) {
          "  parameters (P)      PX4 names with a counterpart of ours -> parameter sets (initial values\n"
          "                      that differ from our defaults at the first tick, changes at their time):\n";
   for (const imp::Px4ParamRow& r : imp::px4_param_rows()) {
-    out << "                        " << r.px4 << " -> " << r.ardupilot << " (" << (r.copter ? "quad" : "rover")
-        << ", " << r.why << ")\n";
+    out << "                        " << r.px4 << " -> " << r.ardupilot << " (" << (r.copter ? "quad" : "rover") << ", "
+        << r.why << ")\n";
   }
   out << "                      every other parameter is listed in the report, with value and time\n"
          "  vehicle_status      nav_state -> mode (MANUAL/STAB 0, ALTCTL 2, POSCTL and AUTO_LOITER 5\n"

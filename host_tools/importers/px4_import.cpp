@@ -123,7 +123,8 @@ void interpolate_attitude(const TopicSeries& s, const std::array<int, 4>& cols, 
   const size_t i1 = std::min(c.count(), s.size() - 1);
   const size_t i0 = c.any() ? c.latest() : 0;
   const double span = static_cast<double>(s.t_us(i1)) - static_cast<double>(s.t_us(i0));
-  const double w = std::clamp(span > 0.0 ? (static_cast<double>(t_us) - static_cast<double>(s.t_us(i0))) / span : 0.0, 0.0, 1.0);
+  const double w =
+      std::clamp(span > 0.0 ? (static_cast<double>(t_us) - static_cast<double>(s.t_us(i0))) / span : 0.0, 0.0, 1.0);
   double q0[4], q1[4], dot = 0.0;
   for (int k = 0; k < 4; ++k) {
     const int col = cols[static_cast<size_t>(k)];
@@ -176,11 +177,20 @@ PwmRange pwm_range(const UlogFile& log) {
 class TickBuilder {
  public:
   TickBuilder(const UlogFile& log, const Streams& s, const GeoOrigin& origin, ImportedVehicle vehicle)
-      : s_(s), origin_(origin), gps_(s.gps), pwm_(pwm_range(log)), quad_(vehicle == ImportedVehicle::kQuad),
-        gyro_(columns<3>(s.imu, "gyro_rad")), accel_(columns<3>(s.imu, "accelerometer_m_s2")),
-        mag_cols_(columns<3>(s.mag, "magnetometer_ga")), rate_cols_(columns<3>(s.rates, "xyz")),
-        lpos_cols_(lpos_columns(s.lpos)), q_cols_(columns<4>(s.att, "q")), motor_cols_(columns<4>(s.motors, "control")),
-        output_cols_(columns<4>(s.outputs, "output")), servo_col_(s.servos.col("control[0]")),
+      : s_(s),
+        origin_(origin),
+        gps_(s.gps),
+        pwm_(pwm_range(log)),
+        quad_(vehicle == ImportedVehicle::kQuad),
+        gyro_(columns<3>(s.imu, "gyro_rad")),
+        accel_(columns<3>(s.imu, "accelerometer_m_s2")),
+        mag_cols_(columns<3>(s.mag, "magnetometer_ga")),
+        rate_cols_(columns<3>(s.rates, "xyz")),
+        lpos_cols_(lpos_columns(s.lpos)),
+        q_cols_(columns<4>(s.att, "q")),
+        motor_cols_(columns<4>(s.motors, "control")),
+        output_cols_(columns<4>(s.outputs, "output")),
+        servo_col_(s.servos.col("control[0]")),
         baro_col_(s.baro.col("baro_alt_meter")),
         range_cols_{s.range.col("orientation"), s.range.col("current_distance"), s.range.col("min_distance"),
                     s.range.col("max_distance"), s.range.col("signal_quality")} {}
@@ -270,7 +280,8 @@ class TickBuilder {
     const double quality = s_.range.at(i, range_cols_[4]);
     f->range.fresh = true;
     f->range.dist_m = f32(d);
-    f->range.healthy = std::isfinite(d) && !(d < lo) && !(d > hi) && !(std::fabs(quality) < 0.5);  // 0 = invalid, -1 = unknown
+    f->range.healthy =
+        std::isfinite(d) && !(d < lo) && !(d > hi) && !(std::fabs(quality) < 0.5);  // 0 = invalid, -1 = unknown
   }
 
   void estimate(uint64_t t_us, const rvp::core::SensorFrame& f, rvp::core::VehicleState* e) {
@@ -280,9 +291,8 @@ class TickBuilder {
     interpolate_lpos(s_.lpos, lpos_cols_, lpos_c_, t_us, e);
     interpolate_attitude(s_.att, q_cols_, att_c_, t_us, e);
     for (int k = 0; k < 3; ++k) {
-      e->rates_body_radps[k] = rates_c_.any()
-                                   ? f32(s_.rates.at(rates_c_.latest(), rate_cols_[static_cast<size_t>(k)]))
-                                   : f.imu.gyro_body_radps[k];
+      e->rates_body_radps[k] = rates_c_.any() ? f32(s_.rates.at(rates_c_.latest(), rate_cols_[static_cast<size_t>(k)]))
+                                              : f.imu.gyro_body_radps[k];
     }
     if (!quad_) {  // the rover's state vector: x, y, yaw, vx, vy, yaw rate (vehicle_state.hpp)
       e->pos_ned_m[2] = e->vel_ned_mps[2] = 0.0f;
@@ -304,7 +314,8 @@ class TickBuilder {
     if (quad_) {
       for (int k = 0; k < 4; ++k) {  // PX4's and ArduPilot's quad-X motor order are the same
         if (motors_c_.any()) {
-          c->motor[k] = std::clamp(f32(s_.motors.at(motors_c_.latest(), motor_cols_[static_cast<size_t>(k)])), 0.0f, 1.0f);
+          c->motor[k] =
+              std::clamp(f32(s_.motors.at(motors_c_.latest(), motor_cols_[static_cast<size_t>(k)])), 0.0f, 1.0f);
         } else if (outputs_c_.any()) {
           c->motor[k] = f32(pwm_normalised(outputs_c_.latest(), k, false));
         }
@@ -347,7 +358,8 @@ std::vector<uint64_t> tick_times(const TopicSeries& imu, uint64_t dt_us, Importe
     if (next < imu.size() && imu.t_us(next) > t && imu.t_us(next) - ticks.back() > kMaxImuGapUs) {
       char what[96];
       std::snprintf(what, sizeof what, "sensor_combined gap of %.3f s after t = %.3f s: no ticks in it",
-                    static_cast<double>(imu.t_us(next) - ticks.back()) * 1e-6, static_cast<double>(ticks.back()) * 1e-6);
+                    static_cast<double>(imu.t_us(next) - ticks.back()) * 1e-6,
+                    static_cast<double>(ticks.back()) * 1e-6);
       f->warnings.push_back(what);
       t = imu.t_us(next);
     }
@@ -355,8 +367,7 @@ std::vector<uint64_t> tick_times(const TopicSeries& imu, uint64_t dt_us, Importe
   return ticks;
 }
 
-void warn_streams(const Streams& s, const UlogFile& log, bool quad, bool pwm_assumed, double rate_hz,
-                  ImportedFlight* f) {
+void warn_streams(const Streams& s, bool quad, bool pwm_assumed, double rate_hz, ImportedFlight* f) {
   const double imu_hz = s.imu.median_rate_hz();
   if (std::fabs(imu_hz - rate_hz) > 0.05 * rate_hz) {
     f->warnings.push_back("sensor_combined logged at " + hz(imu_hz) + ", held (zero-order) onto the " + hz(rate_hz) +
@@ -370,23 +381,25 @@ void warn_streams(const Streams& s, const UlogFile& log, bool quad, bool pwm_ass
   missing(s.mag, "vehicle_magnetometer", "no compass readings");
   missing(s.lpos, "vehicle_local_position", "the estimate has no position or velocity");
   missing(s.att, "vehicle_attitude", "the estimate has no attitude");
-  if (!s.motors.present() && !s.outputs.present()) f->warnings.push_back("no actuator_motors or actuator_outputs: commands are 0");
+  if (!s.motors.present() && !s.outputs.present())
+    f->warnings.push_back("no actuator_motors or actuator_outputs: commands are 0");
   if (!s.motors.present() && s.outputs.present()) {
-    f->warnings.push_back(std::string("commands from actuator_outputs PWM") +
-                          (quad ? " (outputs 1-4 = motors 1-4)" : " (rover: output 1 steering, output 3 throttle, about their middle)") +
-                          (pwm_assumed ? ", normalised with an assumed 1000..2000 us (no PWM_MAIN_MIN/MAX in the log)"
-                                       : ", normalised with PWM_MAIN_MIN/MAX"));
+    f->warnings.push_back(
+        std::string("commands from actuator_outputs PWM") +
+        (quad ? " (outputs 1-4 = motors 1-4)" : " (rover: output 1 steering, output 3 throttle, about their middle)") +
+        (pwm_assumed ? ", normalised with an assumed 1000..2000 us (no PWM_MAIN_MIN/MAX in the log)"
+                     : ", normalised with PWM_MAIN_MIN/MAX"));
   }
-  if (!quad && s.motors.present() && !s.servos.present()) f->warnings.push_back("no actuator_servos: rover steering is 0");
-  (void)log;
+  if (!quad && s.motors.present() && !s.servos.present())
+    f->warnings.push_back("no actuator_servos: rover steering is 0");
 }
 
 void warn_unused_topics(const UlogFile& log, const Streams& s, ImportedFlight* f) {
   const std::set<std::string>& used = px4_imported_topics();
   const std::string gps_used = s.gps.present() ? s.gps.name() : "";
   for (const UlogTopic& t : log.topics) {
-    const bool mapped = used.count(t.name) != 0 && t.multi_id == 0 &&
-                        !(t.name == "sensor_gps" && gps_used == "vehicle_gps_position");
+    const bool mapped =
+        used.count(t.name) != 0 && t.multi_id == 0 && !(t.name == "sensor_gps" && gps_used == "vehicle_gps_position");
     if (mapped) continue;
     f->warnings.push_back("topic " + t.name + (t.multi_id != 0 ? " instance " + std::to_string(t.multi_id) : "") +
                           ": " + std::to_string(t.messages) + " messages not imported");
@@ -395,14 +408,25 @@ void warn_unused_topics(const UlogFile& log, const Streams& s, ImportedFlight* f
 
 void warn_reader_findings(const UlogFile& log, ImportedFlight* f) {
   const UlogStats& st = log.stats;
-  if (st.truncated_at >= 0) f->warnings.push_back("the log ends in a torn message at byte " + std::to_string(st.truncated_at));
-  for (uint64_t off : st.resync_offsets) f->warnings.push_back("corrupt message at byte " + std::to_string(off) + ": read on after the next sync message");
-  if (st.unread_from >= 0) f->warnings.push_back("corrupt from byte " + std::to_string(st.unread_from) + " with no sync message after: the rest is unread");
+  if (st.truncated_at >= 0)
+    f->warnings.push_back("the log ends in a torn message at byte " + std::to_string(st.truncated_at));
+  for (uint64_t off : st.resync_offsets)
+    f->warnings.push_back("corrupt message at byte " + std::to_string(off) +
+                          ": read on at the next sync message or plausible data");
+  if (st.skipped_bytes > 0)
+    f->warnings.push_back(std::to_string(st.skipped_bytes) + " bytes skipped in all to resynchronise");
+  if (st.unread_from >= 0)
+    f->warnings.push_back("corrupt from byte " + std::to_string(st.unread_from) +
+                          " with no sync message after: the rest is unread");
   for (const auto& [type, n] : st.unknown_types) {
-    f->warnings.push_back(std::to_string(n) + " messages of unknown type '" + std::string(1, static_cast<char>(type)) + "' skipped");
+    f->warnings.push_back(std::to_string(n) + " messages of unknown type '" + std::string(1, static_cast<char>(type)) +
+                          "' skipped");
   }
-  if (st.data_unknown_msg_id > 0) f->warnings.push_back(std::to_string(st.data_unknown_msg_id) + " data messages of a topic never added skipped");
-  if (st.bad_formats > 0) f->warnings.push_back(std::to_string(st.bad_formats) + " format definitions unreadable (their topics are not decoded)");
+  if (st.data_unknown_msg_id > 0)
+    f->warnings.push_back(std::to_string(st.data_unknown_msg_id) + " data messages of a topic never added skipped");
+  if (st.bad_formats > 0)
+    f->warnings.push_back(std::to_string(st.bad_formats) +
+                          " format definitions unreadable (their topics are not decoded)");
   uint64_t lost_ms = 0;
   for (const UlogDropout& d : log.dropouts) lost_ms += d.duration_ms;
   if (!log.dropouts.empty()) {
@@ -415,9 +439,11 @@ void warn_reader_findings(const UlogFile& log, ImportedFlight* f) {
 
 const std::set<std::string>& px4_imported_topics() {
   static const std::set<std::string> topics = {
-      "sensor_combined", "vehicle_gps_position", "sensor_gps", "vehicle_air_data", "vehicle_magnetometer",
-      "distance_sensor", "vehicle_local_position", "vehicle_attitude", "vehicle_angular_velocity", "actuator_motors",
-      "actuator_outputs", "actuator_servos", "vehicle_status", "navigator_mission_item", "mission_result"};
+      "sensor_combined",        "vehicle_gps_position",   "sensor_gps",
+      "vehicle_air_data",       "vehicle_magnetometer",   "distance_sensor",
+      "vehicle_local_position", "vehicle_attitude",       "vehicle_angular_velocity",
+      "actuator_motors",        "actuator_outputs",       "actuator_servos",
+      "vehicle_status",         "navigator_mission_item", "mission_result"};
   return topics;
 }
 
@@ -435,7 +461,7 @@ ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
   TickBuilder builder(log, s, origin, opt.vehicle);
   for (uint64_t t : tick_times(s.imu, dt_us, &f)) f.ticks.push_back(builder.build(t));
   f.warnings.push_back(std::string("local NED origin: ") + origin.source);
-  warn_streams(s, log, opt.vehicle == ImportedVehicle::kQuad, builder.pwm_assumed(), f.loop_rate_hz, &f);
+  warn_streams(s, opt.vehicle == ImportedVehicle::kQuad, builder.pwm_assumed(), f.loop_rate_hz, &f);
   warn_reader_findings(log, &f);
   const Px4EventContext ctx{f.ticks.front().frame.t_us, origin};
   import_px4_params(log, ctx, &f);

@@ -46,8 +46,8 @@ void topics_section(const UlogFile& log, std::ostream& out) {
     const TopicSeries s(&t);
     const bool imported = used.count(t.name) != 0 && t.multi_id == 0;
     out << "  " << t.name << " " << static_cast<int>(t.multi_id) << " " << t.messages << " "
-        << (s.size() >= 2 ? fmt("%.1f Hz", s.median_rate_hz()) : std::string("-")) << " "
-        << (imported ? "yes" : "no") << "\n";
+        << (s.size() >= 2 ? fmt("%.1f Hz", s.median_rate_hz()) : std::string("-")) << " " << (imported ? "yes" : "no")
+        << "\n";
   }
 }
 
@@ -63,11 +63,13 @@ void params_section(const UlogFile& log, const ImportedFlight& f, std::ostream& 
 }
 
 void reader_section(const UlogFile& log, std::ostream& out) {
-  out << "\nfile: ULog version " << static_cast<int>(log.version) << ", " << log.formats.size() << " formats, messages:";
+  out << "\nfile: ULog version " << static_cast<int>(log.version) << ", " << log.formats.size()
+      << " formats, messages:";
   for (const auto& [type, n] : log.stats.messages) out << " " << type << "=" << n;
   out << "\n";
   if (!log.stats.resync_offsets.empty()) {
-    out << "  resynchronised " << log.stats.resync_offsets.size() << " times, " << log.stats.skipped_bytes << " bytes skipped\n";
+    out << "  resynchronised " << log.stats.resync_offsets.size() << " times, " << log.stats.skipped_bytes
+        << " bytes skipped\n";
   }
   for (const auto& [key, value] : log.info) {
     if (value.size() <= 80) out << "  info " << key << " = " << value << "\n";
@@ -78,11 +80,12 @@ void reader_section(const UlogFile& log, std::ostream& out) {
 
 std::string px4_import_report(const UlogFile& log, const ImportedFlight& f) {
   std::ostringstream out;
-  const double s = f.ticks.empty() ? 0.0 : static_cast<double>(f.ticks.back().frame.t_us - f.ticks.front().frame.t_us) * 1e-6;
+  const double s =
+      f.ticks.empty() ? 0.0 : static_cast<double>(f.ticks.back().frame.t_us - f.ticks.front().frame.t_us) * 1e-6;
   out << "PX4 ULog import of " << log.path << "\n";
-  out << "vehicle " << (f.vehicle == ImportedVehicle::kQuad ? "quad" : "rover") << ", " << f.ticks.size() << " ticks at "
-      << f.loop_rate_hz << " Hz, " << fmt("%.3f", s) << " s from t = "
-      << fmt("%.6f s", f.ticks.empty() ? 0.0 : static_cast<double>(f.ticks.front().frame.t_us) * 1e-6)
+  out << "vehicle " << (f.vehicle == ImportedVehicle::kQuad ? "quad" : "rover") << ", " << f.ticks.size()
+      << " ticks at " << f.loop_rate_hz << " Hz, " << fmt("%.3f", s)
+      << " s from t = " << fmt("%.6f s", f.ticks.empty() ? 0.0 : static_cast<double>(f.ticks.front().frame.t_us) * 1e-6)
       << " (PX4 boot time)\n\n";
   topics_section(log, out);
   params_section(log, f, out);
@@ -93,7 +96,8 @@ std::string px4_import_report(const UlogFile& log, const ImportedFlight& f) {
   reader_section(log, out);
   out << "\nlogged messages (" << log.strings.size() << "):\n";
   for (const UlogString& m : log.strings) {
-    out << "  " << fmt("%12.6f s", static_cast<double>(m.t_us) * 1e-6) << " [" << static_cast<char>(m.level) << "] " << m.text << "\n";
+    out << "  " << fmt("%12.6f s", static_cast<double>(m.t_us) * 1e-6) << " [" << static_cast<char>(m.level) << "] "
+        << m.text << "\n";
   }
   return out.str();
 }

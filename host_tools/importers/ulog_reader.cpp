@@ -276,11 +276,39 @@ class Parser {
     return it == syncs_.end() ? SIZE_MAX : *it;
   }
 
-  // A corrupt message at *pos: continue after the next sync magic, or stop.
+  // Could a data message of a logged topic start at q, with a valid message header after it? Two
+  // such messages in a row are what a scan through garbage takes for the stream again.
+  bool plausible_data_at(size_t q) const {
+    if (q + kMsgHeaderBytes + 2 > b_.size() || b_[q + 2] != 'D') return false;
+    const size_t size = load_le<uint16_t>(&b_[q]);
+    const size_t end = q + kMsgHeaderBytes + size;
+    if (size < 2 || end > b_.size()) return false;
+    const auto it = subscriptions_.find(load_le<uint16_t>(&b_[q + kMsgHeaderBytes]));
+    if (it == subscriptions_.end()) return false;
+    const Layout& layout = layouts_[it->second];
+    const size_t body_n = size - 2;
+    // PX4 leaves out at most the format's trailing padding (< 8 bytes in practice).
+    if (!layout.ok || body_n > layout.size || body_n + kDataSlackBytes < layout.size) return false;
+    if (end == b_.size()) return true;
+    if (end + kMsgHeaderBytes > b_.size()) return false;
+    const char next = static_cast<char>(b_[end + 2]);
+    return next != '\0' && std::strchr(kKnownTypes, next) != nullptr &&
+           end + kMsgHeaderBytes + load_le<uint16_t>(&b_[end]) <= b_.size();
+  }
+
+  // A corrupt message at *pos: continue after the next sync magic; without one, at the next
+  // plausible data message (plausible_data_at); else stop.
   bool resync(size_t* pos) {
     f_.stats.resync_offsets.push_back(*pos);
     const size_t s = next_sync(*pos + 1);
     if (s == SIZE_MAX) {
+      for (size_t q = *pos + 1; q + kMsgHeaderBytes <= b_.size(); ++q) {
+        if (!plausible_data_at(q)) continue;
+        f_.stats.skipped_bytes += q - *pos;
+        ++f_.stats.resyncs_by_scan;
+        *pos = q;
+        return true;
+      }
       f_.stats.unread_from = static_cast<int64_t>(*pos);
       return false;
     }

@@ -18,8 +18,9 @@
 //   - a message that cannot be valid (a type byte that is no letter, a size running past the end
 //     of the file while data follows, a payload too short for its type, a data message more than
 //     8 bytes longer than its format): reading resumes after
-//     the next sync message (S) if there is one, `resyncs` counted with their offsets; with none
-//     the rest of the file is counted as unread;
+//     the next sync message (S) if there is one, else at the next data message of a logged topic
+//     whose size fits its format and which a valid message header follows (`resyncs_by_scan`);
+//     resyncs are counted with their offsets; with neither the rest of the file is unread;
 //   - a letter type this reader does not know: skipped by its size, counted per type;
 //   - data of a msg_id never added: counted and skipped.
 // Not a ULog at all (short, wrong magic, unknown incompatible flag bits): UlogError with the file
@@ -93,7 +94,8 @@ struct UlogStats {
   uint64_t data_long = 0;   // longer than the format by <= 8 bytes (extra bytes ignored)
   uint64_t bad_formats = 0;  // F messages that do not parse
   std::vector<uint64_t> resync_offsets;  // where a corrupt message was found
-  uint64_t skipped_bytes = 0;            // between a corrupt message and the sync after it
+  uint64_t skipped_bytes = 0;            // between a corrupt message and where reading resumed
+  uint64_t resyncs_by_scan = 0;          // resumed without a sync message (plausible data found)
   int64_t truncated_at = -1;             // offset of a last message cut off by the end of file
   int64_t unread_from = -1;              // corrupt with no sync after: the rest is unread
 };

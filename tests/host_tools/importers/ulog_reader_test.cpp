@@ -215,11 +215,28 @@ TEST(UlogReader, ADataMessageFarLongerThanItsFormatIsCorruptNotSwallowing) {
   EXPECT_EQ(value(*t, 2, "x"), 3.0);
 }
 
-TEST(UlogReader, GarbageWithoutASyncLeavesTheRestUnreadAndSaysWhere) {
+TEST(UlogReader, GarbageWithoutASyncIsScannedPastToTheNextPlausibleData) {
   UlogWriter w = pos_log(2);
   const size_t bad = w.bytes.size();
-  w.bytes.insert(w.bytes.end(), {0x05, 0x00, 0x01, 1, 2, 3, 4, 5});  // type 0x01: no message type
+  w.bytes.insert(w.bytes.end(), {0x05, 0x00, 0x01, 1, 2, 3, 4, 5, 'D', 0x44});  // type 0x01: no message type
   w.data(3, UlogPayload().u64(1300).f32(3.0f));
+  w.data(3, UlogPayload().u64(1400).f32(4.0f));
+  const UlogFile f = parse_ulog(w.bytes, "garbage.ulg");
+  const UlogTopic* t = f.topic("pos");
+  ASSERT_EQ(t->samples.size(), 4u);
+  EXPECT_EQ(value(*t, 2, "x"), 3.0);
+  ASSERT_EQ(f.stats.resync_offsets.size(), 1u);
+  EXPECT_EQ(f.stats.resync_offsets[0], bad);
+  EXPECT_EQ(f.stats.resyncs_by_scan, 1u);
+  EXPECT_EQ(f.stats.skipped_bytes, 10u);
+  EXPECT_EQ(f.stats.unread_from, -1);
+}
+
+TEST(UlogReader, GarbageWithNothingPlausibleAfterLeavesTheRestUnreadAndSaysWhere) {
+  UlogWriter w = pos_log(2);
+  const size_t bad = w.bytes.size();
+  w.bytes.insert(w.bytes.end(), {0x05, 0x00, 0x01, 1, 2, 3, 4, 5});
+  w.data(9, UlogPayload().u64(1300).f32(3.0f));  // a msg_id never added: not taken for the stream
   const UlogFile f = parse_ulog(w.bytes, "garbage.ulg");
   EXPECT_EQ(f.topic("pos")->samples.size(), 2u);
   EXPECT_EQ(f.stats.unread_from, static_cast<int64_t>(bad));
