@@ -415,6 +415,15 @@ TEST(Px4Import, ARoverGetsFiftyHertzTicksThrottleSteeringAndRoverModes) {
   EXPECT_TRUE(ev[3].arm.armed);
   EXPECT_NE(std::find(f.unmapped_params.begin(), f.unmapped_params.end(), "MPC_XY_CRUISE=3 initial"),
             f.unmapped_params.end());
+  // The rover's own logger takes it: the log decodes with the rover's events.
+  const std::string path = (std::filesystem::temp_directory_path() / "rvp_ulog_rover_import.rvlog").string();
+  write_onboard_log(f, test::synthetic_rover_model(), path);
+  const logfile::LogFile log = logfile::load_log(path);
+  size_t events = 0;
+  for (const logfile::LogEntry& e : log.records) events += e.record.has_event() ? 1u : 0u;
+  EXPECT_EQ(events, f.events.size());
+  EXPECT_EQ(log.boot.vehicle(), proto::VEHICLE_ROVER);
+  std::filesystem::remove(path);
 }
 
 TEST(Px4Import, ALogWithoutImuIsRefused) {
