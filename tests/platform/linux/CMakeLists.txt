@@ -27,5 +27,9 @@ if(RVP_IS_HOST AND NOT RVP_SANITIZE)
   add_test(NAME offload_socketcan_vm
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/vm_can.sh ${CMAKE_CURRENT_SOURCE_DIR}/offload_vm_guest.sh
       $<TARGET_FILE:rvplayer> $<TARGET_FILE:offload_server_linux> ${_a7_offload_server})
-  set_tests_properties(offload_socketcan_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS vm)
+  # The guest sees the host's root read-only but a fresh /tmp, and the working directory shared:
+  # run from the source tree so the scripts and the build tree inside it are visible wherever the
+  # clone lives (a CI clone under /tmp included).
+  set_tests_properties(offload_socketcan_vm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS vm
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
