@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 
+#include "host_tools/importers/import_text.hpp"
+
 namespace rvp::importers {
 
 namespace core = rvp::core;
@@ -15,18 +17,6 @@ namespace core = rvp::core;
 namespace {
 
 constexpr uint64_t kBootDumpGapUs = 5000000;
-
-std::string seconds(uint64_t t_us) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f s", static_cast<double>(t_us) * 1e-6);
-  return b;
-}
-
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.7g", v);
-  return b;
-}
 
 // ArduPilot writes lat = lng = 0 for "here" (e.g. LAND at the current position).
 bool has_position(const ApCmd& c) { return std::fabs(c.lat_deg) > 0.0 || std::fabs(c.lng_deg) > 0.0; }
@@ -78,7 +68,7 @@ class EventBuilder {
         out_.boot_params.emplace_back(p.name, p.value);
         if (!known) out_.boot_unmapped.push_back(p.name);
       } else if (!known) {
-        out_.unmapped_params.push_back(p.name + "=" + number(p.value) + " at " + seconds(p.t_us));
+        out_.unmapped_params.push_back(p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us));
       } else {
         const auto prev = current.find(p.name);
         param_event(p, prev != current.end() ? prev->second : table_.default_value(id));
@@ -117,7 +107,7 @@ class EventBuilder {
     int prev = -1;
     for (const ApMode& m : s_.mode) {
       if (!mode_known(m.mode) || m.mode > 255) {
-        out_.warnings.push_back("MODE " + std::to_string(m.mode) + " at " + seconds(m.t_us) +
+        out_.warnings.push_back("MODE " + std::to_string(m.mode) + " at " + seconds_text(m.t_us) +
                                 ": a mode our autopilot does not have; not imported as an event");
       } else {
         core::Event e{};
@@ -150,7 +140,7 @@ class EventBuilder {
       case 0: return static_cast<float>(static_cast<double>(c.alt_m) - origin_.alt0_m);  // MAV_FRAME_GLOBAL: AMSL
       case 3: return c.alt_m + home_above_origin_m_;                // GLOBAL_RELATIVE_ALT: above home
       default:
-        out_.warnings.push_back("CMD " + std::to_string(c.num) + " at " + seconds(c.t_us) + ": MAV_FRAME " +
+        out_.warnings.push_back("CMD " + std::to_string(c.num) + " at " + seconds_text(c.t_us) + ": MAV_FRAME " +
                                 std::to_string(c.frame) + " (e.g. terrain) imported as above home");
         return c.alt_m + home_above_origin_m_;
     }

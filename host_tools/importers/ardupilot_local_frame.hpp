@@ -1,8 +1,7 @@
-// LocalFrame: latitude/longitude/altitude -> NED metres from an origin, flat-earth (an
-// equirectangular projection on the WGS-84 equatorial radius, as ArduPilot's own
-// Location::get_distance_NE does; under 1 cm error per km at the distances a flight covers).
+// LocalFrame: latitude/longitude/altitude -> NED metres from an ArduPilot log's origin (EKF
+// origin or first 3-D fix), flat-earth (flat_earth.hpp).
 #pragma once
-#include <cmath>
+#include "host_tools/importers/flat_earth.hpp"
 
 namespace rvp::importers {
 
@@ -12,12 +11,9 @@ struct LocalFrame {
   double alt0_m = 0.0;  // above mean sea level
 
   void to_ned(double lat_deg, double lng_deg, double alt_m, float out_ned_m[3]) const {
-    constexpr double kEarthRadiusM = 6378137.0;
-    constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
-    out_ned_m[0] = static_cast<float>((lat_deg - lat0_deg) * kRadPerDeg * kEarthRadiusM);
-    out_ned_m[1] = static_cast<float>((lng_deg - lng0_deg) * kRadPerDeg * kEarthRadiusM *
-                                      std::cos(lat0_deg * kRadPerDeg));
-    out_ned_m[2] = static_cast<float>(-(alt_m - alt0_m));
+    double ned[3];
+    flat_earth_ned(lat0_deg, lng0_deg, alt0_m, lat_deg, lng_deg, alt_m, ned);
+    for (int i = 0; i < 3; ++i) out_ned_m[i] = static_cast<float>(ned[i]);
   }
 };
 

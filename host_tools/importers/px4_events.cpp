@@ -12,23 +12,13 @@
 #include "host_tools/importers/px4_param_map.hpp"
 #include "host_tools/importers/px4_series.hpp"
 
+#include "host_tools/importers/import_text.hpp"
+
 namespace rvp::importers {
 namespace {
 
 using rvp::core::Event;
 using rvp::core::EventKind;
-
-std::string seconds(uint64_t t_us) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f s", static_cast<double>(t_us) * 1e-6);
-  return buf;
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 rvp::core::Vehicle table_vehicle(ImportedVehicle v) {
   return v == ImportedVehicle::kQuad ? rvp::core::Vehicle::kCopter : rvp::core::Vehicle::kRover;
@@ -43,14 +33,14 @@ class ParamImporter {
     const auto m = map_px4_param(px4, px4_value, f_->vehicle);
     rvp::core::ParamId id{};
     if (!m || table_.find(m->name.c_str(), &id) != rvp::Status::kOk) {
-      f_->unmapped_params.push_back(px4 + "=" + number(px4_value) + (initial ? " initial" : " at " + seconds(t_us)));
+      f_->unmapped_params.push_back(px4 + "=" + number_text(px4_value) + (initial ? " initial" : " at " + seconds_text(t_us)));
       return;
     }
     const float old_value = table_.get(id);
     const float new_value = static_cast<float>(m->value);
     if (initial && std::memcmp(&new_value, &old_value, sizeof new_value) == 0) return;  // already ours
     if (table_.set(id, new_value) != rvp::Status::kOk) {
-      f_->warnings.push_back(px4 + "=" + number(px4_value) + " -> " + m->name + "=" + number(m->value) +
+      f_->warnings.push_back(px4 + "=" + number_text(px4_value) + " -> " + m->name + "=" + number_text(m->value) +
                              " is outside our range for " + m->name + "; the replayer will refuse it");
     }
     Event e{};
@@ -73,7 +63,7 @@ void warn_rate_gain_k(const UlogFile& log, ImportedFlight* f) {
   for (const char* k : {"MC_ROLLRATE_K", "MC_PITCHRATE_K", "MC_YAWRATE_K"}) {
     const auto it = log.initial_params.find(k);
     if (it != log.initial_params.end() && std::fabs(it->second - 1.0) > 1e-6) {
-      f->warnings.push_back(std::string(k) + " = " + number(it->second) +
+      f->warnings.push_back(std::string(k) + " = " + number_text(it->second) +
                             ": the imported rate gains are PX4's P/I/D without this factor");
     }
   }
@@ -193,7 +183,7 @@ void import_px4_status(const UlogFile& log, ImportedFlight* f) {
       last_nav = static_cast<long>(n);
       const auto ours = map_px4_nav_state(static_cast<int>(n), f->vehicle);
       if (!ours) {
-        f->warnings.push_back("vehicle_status at " + seconds(s.t_us(i)) + ": PX4 mode " +
+        f->warnings.push_back("vehicle_status at " + seconds_text(s.t_us(i)) + ": PX4 mode " +
                               px4_nav_state_name(static_cast<int>(n)) + " has no mode of ours; not imported");
       } else if (static_cast<int>(*ours) != mode) {
         f->events.push_back(mode_event(s.t_us(i), static_cast<uint8_t>(mode < 0 ? *ours : mode), *ours));

@@ -3,7 +3,7 @@
 // good to centimetres over the few hundred metres of a small vehicle's flight (the error grows
 // with the square of the distance: ~1 cm at 1 km). Host only.
 #pragma once
-#include <cmath>
+#include "host_tools/importers/flat_earth.hpp"
 
 namespace rvp::importers {
 
@@ -16,11 +16,7 @@ struct GeoOrigin {
 
   // NED metres of a geodetic point (down = -(alt - origin alt)).
   void ned(double lat_deg_in, double lon_deg_in, double alt_m_in, double out_m[3]) const {
-    constexpr double kEarthRadiusM = 6378137.0;  // WGS-84 equatorial, as PX4's map projection
-    constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-    out_m[0] = (lat_deg_in - lat_deg) * kDegToRad * kEarthRadiusM;
-    out_m[1] = (lon_deg_in - lon_deg) * kDegToRad * kEarthRadiusM * std::cos(lat_deg * kDegToRad);
-    out_m[2] = -(alt_m_in - alt_m);
+    flat_earth_ned(lat_deg, lon_deg, alt_m, lat_deg_in, lon_deg_in, alt_m_in, out_m);
   }
 };
 
