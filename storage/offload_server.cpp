@@ -11,10 +11,6 @@ OffloadServer::OffloadServer(hal::BlockDevice* medium, hal::CanPort* port, uint8
   if (sector_count_ > medium_->sector_count()) sector_count_ = medium_->sector_count();
 }
 
-void OffloadServer::set_sector_count(uint32_t n) noexcept {
-  sector_count_ = n < medium_->sector_count() ? n : medium_->sector_count();
-}
-
 bool OffloadServer::poll() noexcept {
   bool worked = take_requests();
   if (job_ == Job::kDigest && !pending_valid_) worked = digest_step() || worked;

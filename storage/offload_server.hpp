@@ -37,9 +37,6 @@ class OffloadServer {
   // Offers sectors [0, sector_count) of `medium` (<= medium->sector_count()) on node `node`.
   OffloadServer(hal::BlockDevice* medium, hal::CanPort* port, uint8_t node, uint32_t sector_count) noexcept;
 
-  // Changes the offered extent (e.g. after the store wrote more); takes effect for new requests.
-  void set_sector_count(uint32_t n) noexcept;
-
   // One step of work (see above). Returns true if it received, sent or read anything, so an idle
   // task may sleep when it returns false. Complexity O(kFramesPerPoll + kDigestSectorsPerPoll
   // sector reads). Allocates no. Blocks only in medium reads. Callable from: the offload task.

@@ -54,8 +54,7 @@ OffloadClient::OffloadClient(hal::CanPort* port, SectorSink* sink, OffloadClient
     : port_(port), sink_(sink), cfg_(config) {
   cfg_.burst_sectors = std::clamp<uint8_t>(cfg_.burst_sectors, 1, so::kMaxBurstSectors);
   cfg_.node = std::min<uint8_t>(cfg_.node, so::kMaxNode);
-  burst_now_ = cfg_.burst_sectors;
-  progress_.burst_sectors = progress_.min_burst_sectors = burst_now_;
+  progress_.burst_sectors = progress_.min_burst_sectors = cfg_.burst_sectors;
 }
 
 void OffloadClient::poll(uint64_t now_us) {
@@ -92,7 +91,7 @@ void OffloadClient::request(uint64_t now_us) {
       break;
     case Phase::kRead:
       burst_first_ = have;
-      burst_count_ = std::min<uint32_t>(burst_now_, progress_.total_sectors - have);
+      burst_count_ = std::min<uint32_t>(progress_.burst_sectors, progress_.total_sectors - have);
       burst_lost_ = false;
       burst_.assign(burst_count_, SectorBuffer{});
       if (partial_sector_ == have) burst_[0] = partial_;
@@ -132,9 +131,8 @@ void OffloadClient::keep_partial() {
 void OffloadClient::shrink_burst() {
   burst_lost_ = true;
   clean_bursts_ = 0;
-  burst_now_ = std::max<uint32_t>(1, burst_now_ / 2);
-  progress_.burst_sectors = burst_now_;
-  progress_.min_burst_sectors = std::min(progress_.min_burst_sectors, burst_now_);
+  progress_.burst_sectors = std::max<uint32_t>(1, progress_.burst_sectors / 2);
+  progress_.min_burst_sectors = std::min(progress_.min_burst_sectors, progress_.burst_sectors);
 }
 
 void OffloadClient::retry(uint64_t now_us) {
@@ -159,7 +157,7 @@ void OffloadClient::on_frame(const hal::CanFrame& f, uint64_t now_us) {
   so::Reply r;
   so::DataFrame d;
   if (so::decode_reply(f, cfg_.node, &r)) {
-    on_reply(r, now_us);
+    on_reply(r);
   } else if (so::decode_data(f, cfg_.node, &d)) {
     on_data(d, now_us);
   } else {
@@ -167,7 +165,7 @@ void OffloadClient::on_frame(const hal::CanFrame& f, uint64_t now_us) {
   }
 }
 
-void OffloadClient::on_reply(const so::Reply& r, uint64_t now_us) {
+void OffloadClient::on_reply(const so::Reply& r) {
   if (!requested_ || r.tag != tag_) {
     ++progress_.frames_ignored;  // an answer to a request we gave up on
     return;
@@ -175,15 +173,15 @@ void OffloadClient::on_reply(const so::Reply& r, uint64_t now_us) {
   if (r.op == so::Op::kError) {
     fail(std::string("the vehicle refused ") + op_name(r.failed_op) + ": " + rvp::to_string(r.status));
   } else if (r.op == so::Op::kInfoReply && phase_ == Phase::kInfo) {
-    on_info(r, now_us);
+    on_info(r);
   } else if (r.op == so::Op::kDigestReply && (phase_ == Phase::kVerifyPrefix || phase_ == Phase::kVerifyAll)) {
-    on_digest(r, now_us);
+    on_digest(r);
   } else {
     ++progress_.frames_ignored;
   }
 }
 
-void OffloadClient::on_info(const so::Reply& r, uint64_t /*now_us*/) {
+void OffloadClient::on_info(const so::Reply& r) {
   if (r.version != so::kProtocolVersion) {
     fail("the vehicle speaks offload protocol version " + std::to_string(r.version) + ", this client version " +
          std::to_string(so::kProtocolVersion));
@@ -207,7 +205,7 @@ void OffloadClient::on_info(const so::Reply& r, uint64_t /*now_us*/) {
   }
 }
 
-void OffloadClient::on_digest(const so::Reply& r, uint64_t /*now_us*/) {
+void OffloadClient::on_digest(const so::Reply& r) {
   requested_ = false;
   retries_in_a_row_ = 0;
   if (phase_ == Phase::kVerifyAll) {
@@ -274,11 +272,11 @@ void OffloadClient::on_data(const so::DataFrame& d, uint64_t now_us) {
              d.sector_low != static_cast<uint16_t>(burst_first_ + k)) {
     sector_failed(now_us, /*keep_frames=*/false);
   } else {
-    keep_sector(b, now_us);
+    keep_sector(b);
   }
 }
 
-void OffloadClient::keep_sector(const SectorBuffer& b, uint64_t /*now_us*/) {
+void OffloadClient::keep_sector(const SectorBuffer& b) {
   sink_->append(b.bytes.data());
   crc_state_ = crc32_update(crc_state_, b.bytes.data(), b.bytes.size());
   ++progress_.have_sectors;
@@ -289,11 +287,10 @@ void OffloadClient::keep_sector(const SectorBuffer& b, uint64_t /*now_us*/) {
   }
   if (progress_.have_sectors == burst_first_ + burst_count_) {
     requested_ = false;  // burst complete: the next poll asks for the next one
-    if (!burst_lost_ && ++clean_bursts_ >= 4 && burst_now_ < cfg_.burst_sectors) {
-      ++burst_now_;
+    if (!burst_lost_ && ++clean_bursts_ >= 4 && progress_.burst_sectors < cfg_.burst_sectors) {
+      ++progress_.burst_sectors;
       clean_bursts_ = 0;
     }
-    progress_.burst_sectors = burst_now_;
     if (progress_.have_sectors == progress_.total_sectors) {
       sink_->flush();
       phase_ = Phase::kVerifyAll;

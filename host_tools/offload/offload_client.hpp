@@ -54,7 +54,7 @@ struct OffloadProgress {
   uint64_t frames_ignored = 0;    // not ours, stale tags, malformed
   uint32_t sectors_failed = 0;    // sectors that arrived incomplete or with a wrong CRC
   uint32_t retries = 0;           // requests re-sent after a timeout or a failed sector
-  uint32_t burst_sectors = 0;     // the adaptive burst now
+  uint32_t burst_sectors = 0;     // the adaptive burst now (flow control)
   uint32_t min_burst_sectors = 0; // the smallest it went down to
 };
 
@@ -82,12 +82,12 @@ class OffloadClient {
 
   void request(uint64_t now_us);
   void send_pending();
-  void on_reply(const storage::offload::Reply& r, uint64_t now_us);
-  void on_info(const storage::offload::Reply& r, uint64_t now_us);
-  void on_digest(const storage::offload::Reply& r, uint64_t now_us);
+  void on_reply(const storage::offload::Reply& r);
+  void on_info(const storage::offload::Reply& r);
+  void on_digest(const storage::offload::Reply& r);
   void on_data(const storage::offload::DataFrame& d, uint64_t now_us);
   void sector_failed(uint64_t now_us, bool keep_frames);
-  void keep_sector(const SectorBuffer& b, uint64_t now_us);
+  void keep_sector(const SectorBuffer& b);
   void keep_partial();
   void shrink_burst();
   void retry(uint64_t now_us);
@@ -109,7 +109,6 @@ class OffloadClient {
   uint64_t deadline_us_ = 0;
   uint32_t retries_in_a_row_ = 0;
 
-  uint32_t burst_now_ = 1;        // adaptive burst length (flow control)
   uint32_t clean_bursts_ = 0;     // bursts in a row that lost nothing
   bool burst_lost_ = false;       // the outstanding burst lost frames
   uint32_t burst_first_ = 0;      // READ: first sector of the outstanding burst

@@ -2,7 +2,6 @@
 #include "platform/linux/offload_task.hpp"
 
 #include <sys/stat.h>
-#include <time.h>
 
 #include "platform/linux/file_block_device.hpp"
 #include "platform/linux/monotonic_clock.hpp"
@@ -10,14 +9,6 @@
 #include "storage/offload_protocol.hpp"
 
 namespace rvp::platform::linux_os {
-namespace {
-
-void sleep_us(long us) noexcept {
-  timespec ts{0, us * 1000L};
-  nanosleep(&ts, nullptr);
-}
-
-}  // namespace
 
 OffloadServeResult serve_offload(const OffloadServeOptions& o) noexcept {
   OffloadServeResult r;
@@ -52,7 +43,7 @@ OffloadServeResult serve_offload(const OffloadServeOptions& o) noexcept {
     }
     if (worked) continue;
     if (server.busy()) {
-      sleep_us(200);  // the transmit queue is full (or bus-off): let the controller drain it
+      sleep_until_us(clock.now_us() + 200);  // the transmit queue is full (or bus-off): let the controller drain it
     } else {
       (void)port.wait_readable(10000);
       if (o.idle_exit_ms != 0 && clock.now_us() - last_request_us > o.idle_exit_ms * 1000ull) break;
