@@ -16,10 +16,7 @@ rm -rf "$WORK"
 mkdir -p "$WORK/bin"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$RVP" fly "$SC/profile/profile_rover_steps.txtpb" --seed 1 --profile-trace --quiet --out "$WORK/steps1" >/dev/null
-"$RVP" fly "$SC/profile/profile_rover_turns.txtpb" --seed 2 --profile-trace --quiet --out "$WORK/turns2" >/dev/null
-"$RVP" sysid --vehicle rover "$WORK/steps1" "$WORK/turns2" --out "$WORK/rover.model" --quiet >/dev/null \
-  || fail "sysid exited $?"
+sh "$(dirname "$0")/quick_model.sh" "$RVP" "$SC" rover "$WORK" "$WORK/rover.model"
 RVP_DATAFLASH_FIXTURE_DIR="$WORK/bin" "$IMPORT_TEST" --gtest_filter='*RoverFlightIsDetected*' >/dev/null \
   || fail "fixture writer exited $?"
 BIN="$WORK/bin/rover_square.bin"

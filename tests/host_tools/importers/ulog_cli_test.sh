@@ -16,10 +16,7 @@ rm -rf "$WORK"
 mkdir -p "$WORK/ulg"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$RVP" fly "$SC/profile/profile_quad_steps.txtpb" --seed 1 --profile-trace --quiet --out "$WORK/steps1" >/dev/null
-"$RVP" fly "$SC/profile/profile_quad_turns.txtpb" --seed 2 --profile-trace --quiet --out "$WORK/turns2" >/dev/null
-"$RVP" sysid --vehicle quad "$WORK/steps1" "$WORK/turns2" --out "$WORK/quad.model" --quiet >/dev/null \
-  || fail "sysid exited $?"
+sh "$(dirname "$0")/quick_model.sh" "$RVP" "$SC" quad "$WORK" "$WORK/quad.model"
 RVP_ULOG_SEED_DIR="$WORK/ulg" "$IMPORT_TEST" --gtest_filter='*ImportsOntoItsOwnTicks*' >/dev/null \
   || fail "fixture writer exited $?"
 ULG="$WORK/ulg/quad_square.ulg"
