@@ -66,7 +66,11 @@ class EventBuilder {
       const bool known = p.name.size() <= core::kParamNameMax && rvp::ok(table_.find(p.name.c_str(), &id));
       if (i < dump) {
         out_.boot_params.emplace_back(p.name, p.value);
-        if (!known) out_.boot_unmapped.push_back(p.name);
+        if (!known) {
+          out_.boot_unmapped.push_back(p.name);
+        } else if (differs_from_default(id, p.value)) {
+          boot_event(p, table_.default_value(id));
+        }
       } else if (!known) {
         out_.unmapped_params.push_back(p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us));
       } else {
@@ -75,6 +79,23 @@ class EventBuilder {
       }
       current[p.name] = p.value;
     }
+  }
+
+  // Bit comparison, as PX4's importer: a value our table would store differently is a change.
+  bool differs_from_default(core::ParamId id, float value) const {
+    const float d = table_.default_value(id);
+    return std::memcmp(&d, &value, sizeof d) != 0;
+  }
+
+  // The vehicle's configuration at boot, where it differs from our defaults: applied at the first
+  // tick (the first IMU sample), before anything the flight did, so the replayer flies the
+  // vehicle's own tuning. Before arming, so the what-if search sees it as a candidate: a value
+  // tampered with days before this flight is in this flight's log only in its boot dump.
+  void boot_event(const ApParm& p, float our_default) {
+    ApParm at_first_tick = p;
+    if (!s_.imu.empty()) at_first_tick.t_us = std::max(p.t_us, s_.imu.front().t_us);
+    param_event(at_first_tick, our_default);
+    ++out_.boot_set;
   }
 
   void param_event(const ApParm& p, float old_value) {

@@ -3,9 +3,12 @@
 //
 //   PARM       the boot dump (the run of PARM messages at the start of the log, ending at the
 //              first name that repeats or a PARM more than 5 s after the one before it) is the
-//              initial table, not events: returned in boot_params. Every later PARM is a
-//              kParamSet (old value: that name's previous value, else our table's default) when
-//              our ParamTable knows the name, else a line of unmapped_params.
+//              initial table: returned in boot_params, and each value our ParamTable knows that
+//              differs from our default (bit comparison) is a kParamSet at the first tick (the
+//              first IMU sample; old value our default), as the PX4 importer does with its initial
+//              parameters. Every later PARM is a kParamSet (old value: that name's previous value,
+//              else our table's default) when our ParamTable knows the name, else a line of
+//              unmapped_params.
 //   MODE       ModeNum (Mode in old logs) -> kModeChange. Our mode numbers ARE ArduPilot's
 //              (core/control/copter_mode.hpp): Copter 0 STABILIZE, 2 ALT_HOLD, 3 AUTO, 4 GUIDED,
 //              5 LOITER, 6 RTL, 9 LAND; Rover 0 MANUAL, 4 HOLD, 10 AUTO, 11 RTL, 15 GUIDED.
@@ -35,6 +38,7 @@ struct ArdupilotEvents {
   std::vector<std::string> unmapped_params;            // "NAME=value at t s"
   std::vector<std::pair<std::string, float>> boot_params;
   std::vector<std::string> boot_unmapped;              // names in the boot dump our table lacks
+  size_t boot_set = 0;                                 // boot values set at the first tick
   std::vector<std::string> warnings;
 };
 

@@ -46,6 +46,7 @@ struct ArdupilotImport {
   ArdupilotStreams streams;  // the collected samples (counts per type in mapped/unmapped)
   std::vector<std::pair<std::string, float>> boot_params;  // the initial table (boot dump)
   std::vector<std::string> boot_unmapped;                  // its names our ParamTable lacks
+  size_t boot_set = 0;  // its values that differ from our defaults: kParamSet at the first tick
 };
 
 // Samples whose TimeUS goes back within their stream are dropped (counted in the warnings).

@@ -326,6 +326,38 @@ TEST(DataflashImport, ParamSetsAfterTheBootDumpAreEventsAndUnknownNamesListed) {
   EXPECT_EQ(imp.boot_params.size(), 4u);
 }
 
+// A vehicle's own tuning is in the boot dump only; the replayer must fly it, so every known value
+// that differs from our default is set at the first tick, before the flight's own events.
+TEST(DataflashImport, BootDumpValuesOtherThanOurDefaultsAreSetAtTheFirstTick) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  w.write(ids::kParm, {uint64_t{100}, "PSC_VELXY_P", 2.0, 0.0});     // our default: nothing to set
+  w.write(ids::kParm, {uint64_t{100}, "ATC_RAT_RLL_P", 0.2, 0.0});   // the airframe's tuning
+  w.write(ids::kParm, {uint64_t{100}, "SERIAL0_BAUD", 115.0, 0.0});  // a name our table lacks
+  w.write(ids::kParm, {uint64_t{100}, "WPNAV_SPEED", 800.0, 0.0});
+  for (int k = 0; k <= 400; ++k) {
+    w.write(ids::kImu, {uint64_t(1000000 + 2500 * k), 0, 0.1, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+  }
+  w.write(ids::kParm, {uint64_t{1200000}, "WPNAV_SPEED", 1000.0, 0.0});  // in flight: old = the boot value
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "b.bin", {});
+  const auto& ev = imp.flight.events;
+  const core::ParamTable ours(core::Vehicle::kCopter);
+  ASSERT_EQ(ev.size(), 3u);
+  EXPECT_STREQ(ev[0].param_set.name, "ATC_RAT_RLL_P");
+  EXPECT_EQ(ev[0].t_us, 1000000u);  // the first IMU sample, not the dump's TimeUS
+  EXPECT_EQ(ev[0].param_set.old_value, ours.get(core::ParamId::ATC_RAT_RLL_P));
+  EXPECT_EQ(ev[0].param_set.new_value, 0.2f);
+  EXPECT_STREQ(ev[1].param_set.name, "WPNAV_SPEED");
+  EXPECT_EQ(ev[1].t_us, 1000000u);
+  EXPECT_EQ(ev[1].param_set.new_value, 800.0f);
+  EXPECT_EQ(ev[2].t_us, 1200000u);
+  EXPECT_EQ(ev[2].param_set.old_value, 800.0f);
+  EXPECT_EQ(ev[2].param_set.new_value, 1000.0f);
+  EXPECT_EQ(imp.boot_set, 2u);
+  EXPECT_NE(ardupilot_import_report(imp).find("(2 differ from our defaults and are set at the first tick)"),
+            std::string::npos);
+}
+
 TEST(DataflashImport, ModesMapByNumberAndUnknownModesAreWarnings) {
   DataflashWriter w = small_log(true);
   w.write(ids::kMode, {uint64_t{1100000}, 5, 5, 1});   // LOITER
