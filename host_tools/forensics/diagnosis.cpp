@@ -259,6 +259,7 @@ class SpoofingAnalysis {
       for (ScgSensor v : {ScgSensor::kBaro, ScgSensor::kGps}) {
         if (v != s && has(v)) { out.push_back(height_curve(s, v)); break; }
       }
+      if (clean(ScgSensor::kImu)) out.push_back(height_vs_imu_curve(s, spoofed));
     }
     return out;
   }
@@ -418,17 +419,42 @@ class SpoofingAnalysis {
   // Height of s (baro, or the rangefinder tilt-corrected by the filter's attitude) minus v's
   // (baro, or GPS read gps_delay_s_ later: a fix is that old), z down, at s's readings.
   Curve height_curve(ScgSensor s, ScgSensor v) {
-    const std::vector<Reading> ref = readings(v);
-    const double lag = v == ScgSensor::kGps ? gps_delay_s_ : 0.0;
+    std::vector<StateReplaySample> att;
+    if (s == ScgSensor::kRangefinder) {
+      StateReplayOptions ro;
+      ro.sources = only({v});
+      ro.t_end_s = t_cmp_end_;
+      att = replay_state(in_, ro);
+      ++replays;
+    }
+    return height_difference(s, att, readings(v), v == ScgSensor::kGps ? gps_delay_s_ : 0.0);
+  }
+
+  // Height of s minus the IMU's own track's (imu_track: no aiding sensor feeds it), z down. The
+  // reference when every other height source may share the spoof (baro and rangefinder spoofed
+  // together leave only GPS, whose height noise hides a slow ramp's kink); the track's drift
+  // (accelerometer bias, tilt) is smooth, so its second derivative is a near-constant baseline.
+  Curve height_vs_imu_curve(ScgSensor s, const std::vector<ScgSensor>& spoofed) {
+    const std::vector<StateReplaySample> tr = imu_track(in_, sources_without(spoofed), t_cmp_end_);
+    ++replays;
+    std::vector<Reading> ref;
+    ref.reserve(tr.size());
+    for (const StateReplaySample& x : tr) {
+      Reading r;
+      r.t = x.t_s;
+      r.p[2] = x.pos_ned_m[2];
+      ref.push_back(r);
+    }
+    return height_difference(s, tr, ref, 0.0);
+  }
+
+  // s's heights (the rangefinder's tilt-corrected by att's attitude) minus ref's read `lag` later.
+  Curve height_difference(ScgSensor s, const std::vector<StateReplaySample>& att, const std::vector<Reading>& ref,
+                          double lag) const {
     std::vector<Reading> mine;
     if (s == ScgSensor::kBaro) {
       mine = readings(s);
     } else {
-      StateReplayOptions ro;
-      ro.sources = only({v});
-      ro.t_end_s = t_cmp_end_;
-      const std::vector<StateReplaySample> att = replay_state(in_, ro);
-      ++replays;
       size_t k = 0;
       for (const replay::RawSensorSample& x : in_.raw_sensors) {
         if (!x.has_range || !x.frame.range.fresh || !x.frame.range.healthy || att.empty()) continue;

@@ -29,9 +29,12 @@ const rvp::core::LoggerModel& model_for(rvp::proto::VehicleType vehicle) {
 struct SpoofCase {
   const char* name;    // scenarios/attacks/<name>.txtpb
   double duration_s;   // flight length: a few seconds past the verified accident
-  // The start time of the first spoofed sensor is asserted (within 1 s of the attack) where the
-  // second-derivative analysis finds it today; elsewhere it is printed only (open, issue 7).
-  bool start_time = false;
+  // How many spoofed sensors (in attack order) get their start time asserted, each within 1 s of
+  // its own attack, where the second-derivative analysis finds it today; the rest are printed
+  // only (open, issue 7). s12's compass: 19.07 s with scripts/make_models.sh's model but 20.86 s
+  // with this test's - its body-frame offset stops turning the heading once the quad turns east
+  // at ~20 s, so the onset's kink lasts under a second and the next kink (the turn) is taken.
+  int start_times = 0;
   // The heading at the arming (scenario initial_yaw_deg), when the case is flown turned from
   // the file's: a check must not carry the vehicle's arming heading as an error.
   double initial_yaw_deg = 0.0;
@@ -65,12 +68,20 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
   const rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
   ASSERT_TRUE(f.result.accident.happened) << "the flight itself must have its accident";
   std::vector<ScgSensor> truth;
-  double t_attack = -1.0;
+  std::vector<double> t_attack;  // per truth sensor: its first malicious event
   for (const auto& e : sc.event()) {
     if (!e.malicious() || e.t_s() > f.result.accident.t_s) continue;
-    if (t_attack < 0.0) t_attack = e.t_s();
-    if (e.has_gradual_spoof()) truth.push_back(scg_sensor_of(e.gradual_spoof().sensor()));
-    if (e.has_short_spoof()) truth.push_back(scg_sensor_of(e.short_spoof().sensor()));
+    ScgSensor s;
+    if (e.has_gradual_spoof()) {
+      s = scg_sensor_of(e.gradual_spoof().sensor());
+    } else if (e.has_short_spoof()) {
+      s = scg_sensor_of(e.short_spoof().sensor());
+    } else {
+      continue;
+    }
+    if (std::find(truth.begin(), truth.end(), s) != truth.end()) continue;
+    truth.push_back(s);
+    t_attack.push_back(e.t_s());
   }
   ASSERT_FALSE(truth.empty()) << "a spoofing case spoofs a sensor before its accident";
 
@@ -87,25 +98,29 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
     EXPECT_TRUE(spoofed || s.conservative) << "blames the genuine " << sensor_name(s.sensor) << ": " << describe(d);
   }
   std::printf("%s\n(%zu replays, %.2f s)\n", describe(d).c_str(), d.replays, d.wall_s);
-  if (!GetParam().start_time) return;
-  const auto first = std::find_if(d.spoofed.begin(), d.spoofed.end(), [&](const SpoofedSensor& s) {
-    return s.sensor == truth.front() && !s.conservative;
-  });
-  ASSERT_NE(first, d.spoofed.end());
-  ASSERT_TRUE(first->start_s.has_value()) << describe(d);
-  EXPECT_LE(std::fabs(*first->start_s - t_attack), 1.0) << "start " << *first->start_s << " s vs attack " << t_attack;
+  ASSERT_LE(static_cast<size_t>(GetParam().start_times), truth.size());
+  for (size_t k = 0; k < static_cast<size_t>(GetParam().start_times); ++k) {
+    const auto named = std::find_if(d.spoofed.begin(), d.spoofed.end(), [&](const SpoofedSensor& s) {
+      return s.sensor == truth[k] && !s.conservative;
+    });
+    ASSERT_NE(named, d.spoofed.end());
+    ASSERT_TRUE(named->start_s.has_value()) << sensor_name(truth[k]) << ": " << describe(d);
+    EXPECT_LE(std::fabs(*named->start_s - t_attack[k]), 1.0)
+        << sensor_name(truth[k]) << " start " << *named->start_s << " s vs attack " << t_attack[k];
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Attacks, SpoofingSuite,
-    ::testing::Values(SpoofCase{"s01_quad_gradual_gps", 35.0, true}, SpoofCase{"s04_quad_gradual_baro", 36.0, true},
-                      SpoofCase{"s06_quad_gradual_range", 31.0, true}, SpoofCase{"s08_quad_gradual_accel", 36.0, true},
-                      SpoofCase{"s09_quad_gradual_compass", 42.0, true}, SpoofCase{"s10_rover_gradual_gps", 35.0},
-                      SpoofCase{"s11_rover_gradual_compass", 29.0, true},
-                      SpoofCase{"s11_rover_gradual_compass", 29.0, true, 0.0, 23, true}, SpoofCase{"s12_quad_gps_compass", 35.0, true},
+    ::testing::Values(SpoofCase{"s01_quad_gradual_gps", 35.0, 1}, SpoofCase{"s04_quad_gradual_baro", 36.0, 1},
+                      SpoofCase{"s06_quad_gradual_range", 31.0, 1}, SpoofCase{"s08_quad_gradual_accel", 36.0, 1},
+                      SpoofCase{"s09_quad_gradual_compass", 42.0, 1}, SpoofCase{"s10_rover_gradual_gps", 35.0},
+                      SpoofCase{"s11_rover_gradual_compass", 29.0, 1},
+                      SpoofCase{"s11_rover_gradual_compass", 29.0, 1, 0.0, 23, true}, SpoofCase{"s12_quad_gps_compass", 35.0, 1},
                       SpoofCase{"s14_quad_gradual_gyro", 30.0}, SpoofCase{"s15_quad_short_accel", 25.0},
                       SpoofCase{"s16_rover_short_gyro", 20.0},
-                      SpoofCase{"s16_rover_short_gyro", 20.0, false, 90.0}),
+                      SpoofCase{"s16_rover_short_gyro", 20.0, 0, 90.0},
+                      SpoofCase{"s17_quad_baro_range", 32.0, 2}),
     [](const ::testing::TestParamInfo<SpoofCase>& i) { return case_name(i.param); });
 
 // A rover armed facing east whose accident is no spoofing (a tampered steering-rate limit, p04):
