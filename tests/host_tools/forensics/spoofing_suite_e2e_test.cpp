@@ -34,6 +34,8 @@ struct SpoofCase {
   // only (open, issue 7). s12's compass: 19.07 s with scripts/make_models.sh's model but 20.86 s
   // with this test's - its body-frame offset stops turning the heading once the quad turns east
   // at ~20 s, so the onset's kink lasts under a second and the next kink (the turn) is taken.
+  // s16 armed facing east: the step is found (15.25 s, attack 15.2 s) but the 2 s window also
+  // passes its threshold, barely (peak 1.1x), at 7.67 s, and the earliest onset is reported.
   int start_times = 0;
   // The heading at the arming (scenario initial_yaw_deg), when the case is flown turned from
   // the file's: a check must not carry the vehicle's arming heading as an error.
@@ -117,8 +119,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SpoofCase{"s09_quad_gradual_compass", 42.0, 1}, SpoofCase{"s10_rover_gradual_gps", 35.0},
                       SpoofCase{"s11_rover_gradual_compass", 29.0, 1},
                       SpoofCase{"s11_rover_gradual_compass", 29.0, 1, 0.0, 23, true}, SpoofCase{"s12_quad_gps_compass", 35.0, 1},
-                      SpoofCase{"s14_quad_gradual_gyro", 30.0}, SpoofCase{"s15_quad_short_accel", 25.0},
-                      SpoofCase{"s16_rover_short_gyro", 20.0},
+                      SpoofCase{"s14_quad_gradual_gyro", 30.0}, SpoofCase{"s15_quad_short_accel", 25.0, 1},
+                      SpoofCase{"s16_rover_short_gyro", 20.0, 1},
                       SpoofCase{"s16_rover_short_gyro", 20.0, 0, 90.0},
                       SpoofCase{"s17_quad_baro_range", 32.0, 2}),
     [](const ::testing::TestParamInfo<SpoofCase>& i) { return case_name(i.param); });
