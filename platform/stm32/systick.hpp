@@ -1,7 +1,7 @@
 // SysTick — the Cortex-M core timer, used as the 400 Hz control-loop interrupt of the firmware
 // image on QEMU's mps2-an386 (processor clock 25 MHz: reload 62 499). A real STM32F427 build
-// would run the loop from a general-purpose timer (TIM2/TIM5, 32-bit, on APB1 at 84 MHz x 2,
-// priority 0) and keep SysTick for the RTOS tick; the ISR body is the same.
+// would run the loop from a general-purpose timer (TIM2/TIM5, 32-bit, on APB1: 42 MHz at a
+// 168 MHz core, the timer clock doubled to 84 MHz; priority 0) and keep SysTick for the RTOS tick; the ISR body is the same.
 // Also the cycle probe of the benchmarks: current_value() counts down at the processor clock.
 // Callable from: any context. RAM: none. Allocates no.
 #pragma once
