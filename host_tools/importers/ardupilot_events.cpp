@@ -99,6 +99,15 @@ class EventBuilder {
   }
 
   void param_event(const ApParm& p, float old_value) {
+    core::ParamId id{};
+    if (rvp::ok(table_.find(p.name.c_str(), &id))) {
+      const core::ParamInfo& info = core::ParamTable::info(id);
+      if (!(p.value >= info.min && p.value <= info.max)) {  // NaN too
+        out_.warnings.push_back("PARM " + p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us) +
+                                " is outside our range [" + number_text(info.min) + ", " + number_text(info.max) +
+                                "] for " + p.name + "; the replayer will refuse it");
+      }
+    }
     core::Event e{};
     e.t_us = p.t_us;
     e.kind = core::EventKind::kParamSet;

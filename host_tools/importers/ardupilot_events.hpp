@@ -8,7 +8,8 @@
 //              first IMU sample; old value our default), as the PX4 importer does with its initial
 //              parameters. Every later PARM is a kParamSet (old value: that name's previous value,
 //              else our table's default) when our ParamTable knows the name, else a line of
-//              unmapped_params.
+//              unmapped_params. A value outside our table's range is imported as logged, with a
+//              warning (the replayer refuses it), as the PX4 importer does.
 //   MODE       ModeNum (Mode in old logs) -> kModeChange. Our mode numbers ARE ArduPilot's
 //              (core/control/copter_mode.hpp): Copter 0 STABILIZE, 2 ALT_HOLD, 3 AUTO, 4 GUIDED,
 //              5 LOITER, 6 RTL, 9 LAND; Rover 0 MANUAL, 4 HOLD, 10 AUTO, 11 RTL, 15 GUIDED.

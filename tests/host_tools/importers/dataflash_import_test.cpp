@@ -354,8 +354,22 @@ TEST(DataflashImport, BootDumpValuesOtherThanOurDefaultsAreSetAtTheFirstTick) {
   EXPECT_EQ(ev[2].param_set.old_value, 800.0f);
   EXPECT_EQ(ev[2].param_set.new_value, 1000.0f);
   EXPECT_EQ(imp.boot_set, 2u);
+  for (const std::string& w : imp.flight.warnings) EXPECT_EQ(w.find("outside our range"), std::string::npos) << w;
   EXPECT_NE(ardupilot_import_report(imp).find("(2 differ from our defaults and are set at the first tick)"),
             std::string::npos);
+}
+
+// A value our table refuses is still imported as it was logged, and said: the replayer will refuse it.
+TEST(DataflashImport, ParamSetOutsideOurRangeIsAWarning) {
+  DataflashWriter w = small_log(true);
+  w.write(ids::kParm, {uint64_t{1200000}, "PSC_VELXY_P", 500.0, 0.0});
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "r.bin", {});
+  ASSERT_EQ(imp.flight.events.size(), 1u);
+  EXPECT_EQ(imp.flight.events[0].param_set.new_value, 500.0f);
+  const auto& ws = imp.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) {
+    return s.find("PARM PSC_VELXY_P=500 at 1.200 s is outside our range") != std::string::npos;
+  })) << (ws.empty() ? std::string("no warnings") : ws.front());
 }
 
 TEST(DataflashImport, ModesMapByNumberAndUnknownModesAreWarnings) {
