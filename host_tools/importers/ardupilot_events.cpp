@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "core/control/sensor_calibration.hpp"
 #include "host_tools/importers/import_text.hpp"
 
 namespace rvp::importers {
@@ -59,57 +60,55 @@ class EventBuilder {
 
   void params() {
     const size_t dump = boot_dump_length();
-    std::map<std::string, float> current;
+    std::map<std::string, float> current;  // the value the replayer will hold, per name
     for (size_t i = 0; i < s_.parm.size(); ++i) {
       const ApParm& p = s_.parm[i];
+      const bool boot = i < dump;
+      if (boot) out_.boot_params.emplace_back(p.name, p.value);
       core::ParamId id{};
       const bool known = p.name.size() <= core::kParamNameMax && rvp::ok(table_.find(p.name.c_str(), &id));
-      if (i < dump) {
-        out_.boot_params.emplace_back(p.name, p.value);
-        if (!known) {
+      if (!known) {
+        if (boot) {
           out_.boot_unmapped.push_back(p.name);
-        } else if (differs_from_default(id, p.value)) {
-          boot_event(p, table_.default_value(id));
+        } else {
+          out_.unmapped_params.push_back(p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us));
         }
-      } else if (!known) {
-        out_.unmapped_params.push_back(p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us));
-      } else {
-        const auto prev = current.find(p.name);
-        param_event(p, prev != current.end() ? prev->second : table_.default_value(id));
+        continue;
       }
-      current[p.name] = p.value;
+      if (core::is_sensor_calibration(id)) {
+        // ArduPilot logs IMU and MAG already corrected by these offsets (AccX is get_accel(), MagX
+        // get_field(), the offsets go to MAG's OfsX..): replaying them would correct twice.
+        out_.calibration.push_back(p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us));
+        continue;
+      }
+      const auto prev = current.find(p.name);
+      const float old_value = prev != current.end() ? prev->second : table_.default_value(id);
+      if (boot && std::memcmp(&old_value, &p.value, sizeof old_value) == 0) continue;  // already ours
+      param_event(p, id, old_value);
+      if (boot) ++out_.boot_set;
+      if (in_range(id, p.value)) current[p.name] = p.value;  // else the replayer keeps the old one
     }
   }
 
-  // Bit comparison, as PX4's importer: a value our table would store differently is a change.
-  bool differs_from_default(core::ParamId id, float value) const {
-    const float d = table_.default_value(id);
-    return std::memcmp(&d, &value, sizeof d) != 0;
+  static bool in_range(core::ParamId id, float v) {
+    const core::ParamInfo& info = core::ParamTable::info(id);
+    return v >= info.min && v <= info.max;  // false for NaN
   }
 
-  // The vehicle's configuration at boot, where it differs from our defaults: applied at the first
-  // tick (the first IMU sample), before anything the flight did, so the replayer flies the
-  // vehicle's own tuning. Before arming, so the what-if search sees it as a candidate: a value
-  // tampered with days before this flight is in this flight's log only in its boot dump.
-  void boot_event(const ApParm& p, float our_default) {
-    ApParm at_first_tick = p;
-    if (!s_.imu.empty()) at_first_tick.t_us = std::max(p.t_us, s_.imu.front().t_us);
-    param_event(at_first_tick, our_default);
-    ++out_.boot_set;
-  }
-
-  void param_event(const ApParm& p, float old_value) {
-    core::ParamId id{};
-    if (rvp::ok(table_.find(p.name.c_str(), &id))) {
+  // Every set is applied no earlier than the first tick (the first IMU sample): the boot dump's
+  // values there, so the replayer flies the vehicle's own tuning from the start, and a set logged
+  // before the first sample right after them (equal times keep file order). Before arming, so
+  // the what-if search sees them as candidates: a value tampered with days before this flight is
+  // in this flight's log only in its boot dump.
+  void param_event(const ApParm& p, core::ParamId id, float old_value) {
+    if (!in_range(id, p.value)) {
       const core::ParamInfo& info = core::ParamTable::info(id);
-      if (!(p.value >= info.min && p.value <= info.max)) {  // NaN too
-        out_.warnings.push_back("PARM " + p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us) +
-                                " is outside our range [" + number_text(info.min) + ", " + number_text(info.max) +
-                                "] for " + p.name + "; the replayer will refuse it");
-      }
+      out_.warnings.push_back("PARM " + p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us) +
+                              " is outside our range [" + number_text(info.min) + ", " + number_text(info.max) +
+                              "] for " + p.name + "; the replayer will refuse it");
     }
     core::Event e{};
-    e.t_us = p.t_us;
+    e.t_us = s_.imu.empty() ? p.t_us : std::max(p.t_us, s_.imu.front().t_us);
     e.kind = core::EventKind::kParamSet;
     e.param_set = core::ParamSetEvent{};
     std::strncpy(e.param_set.name, p.name.c_str(), core::kParamNameMax);

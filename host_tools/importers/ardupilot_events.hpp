@@ -6,10 +6,13 @@
 //              initial table: returned in boot_params, and each value our ParamTable knows that
 //              differs from our default (bit comparison) is a kParamSet at the first tick (the
 //              first IMU sample; old value our default), as the PX4 importer does with its initial
-//              parameters. Every later PARM is a kParamSet (old value: that name's previous value,
-//              else our table's default) when our ParamTable knows the name, else a line of
-//              unmapped_params. A value outside our table's range is imported as logged, with a
-//              warning (the replayer refuses it), as the PX4 importer does.
+//              parameters. Every later PARM is a kParamSet (old value: the value the replayer
+//              holds for that name, else our table's default; no earlier than the first tick)
+//              when our ParamTable knows the name, else a line of unmapped_params. A value
+//              outside our table's range is imported as logged, with a warning (the replayer
+//              refuses it and keeps the old value), as the PX4 importer does. Sensor calibration
+//              (COMPASS_OFS_*, INS_ACCOFFS_*) is no event: ArduPilot logs IMU and MAG already
+//              corrected by it; each such PARM is a line of `calibration`.
 //   MODE       ModeNum (Mode in old logs) -> kModeChange. Our mode numbers ARE ArduPilot's
 //              (core/control/copter_mode.hpp): Copter 0 STABILIZE, 2 ALT_HOLD, 3 AUTO, 4 GUIDED,
 //              5 LOITER, 6 RTL, 9 LAND; Rover 0 MANUAL, 4 HOLD, 10 AUTO, 11 RTL, 15 GUIDED.
@@ -40,6 +43,7 @@ struct ArdupilotEvents {
   std::vector<std::pair<std::string, float>> boot_params;
   std::vector<std::string> boot_unmapped;              // names in the boot dump our table lacks
   size_t boot_set = 0;                                 // boot values set at the first tick
+  std::vector<std::string> calibration;                // "NAME=value at t s", not replayed
   std::vector<std::string> warnings;
 };
 

@@ -196,6 +196,7 @@ ArdupilotImport import_ardupilot(const std::vector<uint8_t>& bytes, const std::s
   imp.boot_params = std::move(ev.boot_params);
   imp.boot_unmapped = std::move(ev.boot_unmapped);
   imp.boot_set = ev.boot_set;
+  imp.calibration = std::move(ev.calibration);
   w.insert(w.end(), ev.warnings.begin(), ev.warnings.end());
   TickBuildStats ts;
   f.ticks = build_ardupilot_ticks(s, f.vehicle, origin, pwm_scaling(first_values(s), f.vehicle, w), &ts, &w);
@@ -228,6 +229,9 @@ std::string ardupilot_import_report(const ArdupilotImport& imp) {
     << imp.boot_params.size() - imp.boot_unmapped.size() << " known to our ParamTable (" << imp.boot_set
     << " differ from our defaults and are set at the first tick), " << imp.boot_unmapped.size() << " not:\n";
   for (const std::string& n : imp.boot_unmapped) o << "  " << n << "\n";
+  o << "\nsensor calibration (already applied by the vehicle to the logged IMU / MAG; not replayed) ("
+    << imp.calibration.size() << "):\n";
+  for (const std::string& c : imp.calibration) o << "  " << c << "\n";
   o << "\nparameter sets in flight not mapped (" << f.unmapped_params.size() << "):\n";
   for (const std::string& p : f.unmapped_params) o << "  " << p << "\n";
   o << "\nwarnings (" << f.warnings.size() << "):\n";

@@ -47,6 +47,7 @@ struct ArdupilotImport {
   std::vector<std::pair<std::string, float>> boot_params;  // the initial table (boot dump)
   std::vector<std::string> boot_unmapped;                  // its names our ParamTable lacks
   size_t boot_set = 0;  // its values that differ from our defaults: kParamSet at the first tick
+  std::vector<std::string> calibration;  // sensor-calibration PARMs, already in the logged readings
 };
 
 // Samples whose TimeUS goes back within their stream are dropped (counted in the warnings).

@@ -71,6 +71,29 @@ inline void ned_to_latlng(double n_m, double e_m, double* lat_deg, double* lng_d
   *lng_deg = kOriginLngDeg + e_m / (kR * std::cos(kOriginLatDeg / kDeg)) * kDeg;
 }
 
+// The sensor calibration in effect (the flight's COMPASS_OFS_* / INS_ACCOFFS_* sets so far), and
+// the readings corrected by it as ArduPilot logs them: what the estimator computes from the raw
+// reading (core/control/sensor_calibration.hpp: the offset added to the field, subtracted from
+// the specific force), in the same float operations.
+struct SensorCalibrationState {
+  float mag_ofs_mgauss[3] = {0.0f, 0.0f, 0.0f};
+  float accel_offs_mps2[3] = {0.0f, 0.0f, 0.0f};
+  void note(const char* name, float value) {
+    const std::string n(name);
+    for (int k = 0; k < 3; ++k) {
+      const char axis = "XYZ"[k];
+      if (n == std::string("COMPASS_OFS_") + axis) mag_ofs_mgauss[k] = value;
+      if (n == std::string("INS_ACCOFFS_") + axis) accel_offs_mps2[k] = value;
+    }
+  }
+  float corrected_field_ga(const rvp::core::MagSample& m, int k) const {
+    return m.field_body_ga[k] + mag_ofs_mgauss[k] * 0.001f;
+  }
+  float corrected_accel_mps2(const rvp::core::ImuSample& imu, int k) const {
+    return imu.accel_body_mps2[k] - accel_offs_mps2[k];
+  }
+};
+
 class FlightToDataflash {
  public:
   FlightToDataflash(const FlightRecording& rec, rvp::core::Vehicle vehicle) : rec_(rec), vehicle_(vehicle) {}
@@ -130,7 +153,10 @@ class FlightToDataflash {
     using namespace df_ids;
     using K = rvp::core::EventKind;
     const uint64_t t = e.t_us;
-    if (e.kind == K::kParamSet) w_.write(kParm, {t, e.param_set.name, double(e.param_set.new_value), 0.0});
+    if (e.kind == K::kParamSet) {
+      w_.write(kParm, {t, e.param_set.name, double(e.param_set.new_value), 0.0});
+      calibration_.note(e.param_set.name, e.param_set.new_value);
+    }
     if (e.kind == K::kModeChange) {
       w_.write(kMode, {t, int(e.mode_change.new_mode), int(e.mode_change.new_mode), ap_mode_reason(e.mode_change.reason)});
     }
@@ -160,8 +186,10 @@ class FlightToDataflash {
     }
     if (f.baro.fresh) w_.write(kBaro, {t, 0, double(f.baro.alt_m), 0.0, 101325.0, 20.0, 0.0, 0, 0.0, 20.0, 1});
     if (f.mag.fresh) {
-      const auto mg = [&](int k) { return double(f.mag.field_body_ga[k]) * 1000.0; };
-      w_.write(kMag, {t, 0, mg(0), mg(1), mg(2), 0, 0, 0, 0, 0, 0, 1, 0});
+      // MagX..: the field as ArduPilot logs it, its offsets (OfsX..) already applied.
+      const auto mg = [&](int k) { return double(calibration_.corrected_field_ga(f.mag, k)) * 1000.0; };
+      const auto ofs = [&](int k) { return double(calibration_.mag_ofs_mgauss[k]); };
+      w_.write(kMag, {t, 0, mg(0), mg(1), mg(2), ofs(0), ofs(1), ofs(2), 0, 0, 0, 1, 0});
     }
     if (f.range.fresh) w_.write(kRfnd, {t, 0, double(f.range.dist_m), f.range.healthy ? 4 : 1, 25});
   }
@@ -170,9 +198,10 @@ class FlightToDataflash {
     using namespace df_ids;
     const uint64_t t = tk.frame.t_us;
     const auto& imu = tk.frame.imu;
+    // AccX..: ArduPilot logs the accelerometer with INS_ACCOFFS already subtracted.
+    const auto acc = [&](int k) { return double(calibration_.corrected_accel_mps2(imu, k)); };
     w_.write(kImu, {t, 0, double(imu.gyro_body_radps[0]), double(imu.gyro_body_radps[1]), double(imu.gyro_body_radps[2]),
-                    double(imu.accel_body_mps2[0]), double(imu.accel_body_mps2[1]), double(imu.accel_body_mps2[2]), 0, 0,
-                    25.0, 1, 1, 400, 400});
+                    acc(0), acc(1), acc(2), 0, 0, 25.0, 1, 1, 400, 400});
     sensors(t, tk.frame);
     if (k % 4 == 0) {
       const auto& s = tk.estimate;
@@ -197,6 +226,7 @@ class FlightToDataflash {
   const FlightRecording& rec_;
   rvp::core::Vehicle vehicle_;
   DataflashWriter w_;
+  SensorCalibrationState calibration_;
 };
 
 }  // namespace rvp::test

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/control/sensor_calibration.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/importers/ardupilot_import.hpp"
 #include "host_tools/logfile/log_file.hpp"
@@ -51,12 +52,20 @@ const Flown& quad_flight() {
   return f;
 }
 
-// The flight's events as the DataFlash file carries them (a guided target is not a mission item).
+bool calibration_set(const core::Event& e) {
+  core::ParamId id{};
+  return e.kind == core::EventKind::kParamSet &&
+         core::ParamTable(core::Vehicle::kCopter).find(e.param_set.name, &id) == rvp::Status::kOk &&
+         core::is_sensor_calibration(id);
+}
+
+// The flight's events as an import of its DataFlash file has them: a guided target is not a
+// mission item, and the sensor calibration is in the logged readings, not an event.
 std::vector<core::Event> flown_events(const FlightRecording& rec) {
   std::vector<core::Event> out;
   for (const auto& te : rec.events) {
     const bool guided_target = te.e.kind == core::EventKind::kMissionCurrent && te.e.mission.seq == 0xFFFF;
-    if (!guided_target) out.push_back(te.e);
+    if (!guided_target && !calibration_set(te.e)) out.push_back(te.e);
   }
   std::stable_sort(out.begin(), out.end(), [](const core::Event& a, const core::Event& b) { return a.t_us < b.t_us; });
   return out;
@@ -77,13 +86,24 @@ TEST(DataflashImport, QuadFlightImportsBackAsItFlew) {
   EXPECT_EQ(imp.streams.firmware, "ArduCopter V4.5.7 (fixture)");
   ASSERT_EQ(got.ticks.size(), f.rec.ticks.size());
   MaxError gps_pos, gps_vel, mag, est_pos, est_vel, att, motor;
-  size_t fresh_mismatch = 0, gps_fresh = 0;
+  size_t fresh_mismatch = 0, gps_fresh = 0, next_event = 0;
+  rvp::test::SensorCalibrationState cal;  // the flight's calibration so far: in the logged readings
+  bool calibrated = false;
   for (size_t k = 0; k < got.ticks.size(); ++k) {
     const ImportedTick& a = got.ticks[k];
     const ImportedTick& b = f.rec.ticks[k];
     ASSERT_EQ(a.frame.t_us, b.frame.t_us) << k;
-    // Every tick has its own IMU sample in the log: exact.
-    ASSERT_EQ(std::memcmp(&a.frame.imu, &b.frame.imu, sizeof a.frame.imu), 0) << k;
+    for (; next_event < f.rec.events.size() && f.rec.events[next_event].before_tick <= k; ++next_event) {
+      const core::Event& e = f.rec.events[next_event].e;
+      if (e.kind == core::EventKind::kParamSet) cal.note(e.param_set.name, e.param_set.new_value);
+      calibrated = calibrated || (calibration_set(e) && e.param_set.new_value != 0.0f);
+    }
+    // Every tick has its own IMU sample in the log: exact, the accelerometer as ArduPilot logs
+    // it (INS_ACCOFFS subtracted), so the replay must not subtract it again.
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(a.frame.imu.gyro_body_radps[i], b.frame.imu.gyro_body_radps[i]) << k;
+      ASSERT_EQ(a.frame.imu.accel_body_mps2[i], cal.corrected_accel_mps2(b.frame.imu, i)) << k;
+    }
     fresh_mismatch += size_t{a.frame.gps.fresh != b.frame.gps.fresh} + size_t{a.frame.baro.fresh != b.frame.baro.fresh} +
                       size_t{a.frame.mag.fresh != b.frame.mag.fresh};
     if (b.frame.gps.fresh) {
@@ -100,7 +120,7 @@ TEST(DataflashImport, QuadFlightImportsBackAsItFlew) {
       EXPECT_EQ(a.frame.baro.alt_m, b.frame.baro.alt_m);
     }
     if (b.frame.mag.fresh) {
-      for (int i = 0; i < 3; ++i) mag.add(a.frame.mag.field_body_ga[i], b.frame.mag.field_body_ga[i]);
+      for (int i = 0; i < 3; ++i) mag.add(a.frame.mag.field_body_ga[i], cal.corrected_field_ga(b.frame.mag, i));
     }
     for (int i = 0; i < 3; ++i) {
       est_pos.add(a.estimate.pos_ned_m[i], b.estimate.pos_ned_m[i]);
@@ -112,6 +132,8 @@ TEST(DataflashImport, QuadFlightImportsBackAsItFlew) {
   }
   EXPECT_EQ(fresh_mismatch, 0u);
   EXPECT_GT(gps_fresh, 100u);
+  EXPECT_TRUE(calibrated) << "the fixture flight has no pre-flight calibration: the check above is vacuous";
+  EXPECT_FALSE(imp.calibration.empty());
   // Quantisation of the log's fields: lat/lng 1e-7 deg (1.1 cm), Alt 1 cm, MAG 1 mGauss, PWM 1 us.
   EXPECT_LT(gps_pos.v, 0.012);
   EXPECT_LT(gps_vel.v, 1e-4);
@@ -168,8 +190,10 @@ TEST(DataflashImport, QuadFlightEventsAreTheFlightsEvents) {
 }
 
 TEST(DataflashImport, OnboardLogOfTheImportHoldsTheDataflashEvents) {
-  const Flown& f = quad_flight();
-  const ArdupilotImport imp = import_ardupilot(f.bin, "quad_square.bin", {});
+  // A flight with parameter updates in the air (quad_square's only sets are its calibration).
+  static const Flown f = fly_and_write("attack_param_tampering.txtpb", core::Vehicle::kCopter);
+  const ArdupilotImport imp = import_ardupilot(f.bin, "attack_param_tampering.bin", {});
+  ASSERT_EQ(imp.flight.events.size(), flown_events(f.rec).size());
   const fs::path dir = fs::temp_directory_path() / "rvp_dataflash_import_test";
   fs::create_directories(dir);
   const std::string path = (dir / "onboard.rvlog").string();
@@ -370,6 +394,37 @@ TEST(DataflashImport, ParamSetOutsideOurRangeIsAWarning) {
   EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) {
     return s.find("PARM PSC_VELXY_P=500 at 1.200 s is outside our range") != std::string::npos;
   })) << (ws.empty() ? std::string("no warnings") : ws.front());
+}
+
+// Sets logged before the first IMU sample land on the first tick after the boot dump's, in file
+// order; a refused value does not become the next set's old value; calibration is no event.
+TEST(DataflashImport, EarlySetsFollowTheBootDumpAndCalibrationIsNoEvent) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  w.write(ids::kParm, {uint64_t{100}, "WPNAV_SPEED", 800.0, 0.0});
+  w.write(ids::kParm, {uint64_t{100}, "COMPASS_OFS_X", 120.0, 0.0});
+  w.write(ids::kParm, {uint64_t{200}, "WPNAV_SPEED", 900.0, 0.0});      // repeats: ends the dump
+  w.write(ids::kParm, {uint64_t{300}, "PSC_VELXY_P", 500.0, 0.0});      // refused by the replayer
+  w.write(ids::kParm, {uint64_t{400}, "PSC_VELXY_P", 3.0, 0.0});
+  w.write(ids::kParm, {uint64_t{500}, "INS_ACCOFFS_Z", 0.2, 0.0});
+  for (int k = 0; k <= 400; ++k) {
+    w.write(ids::kImu, {uint64_t(1000000 + 2500 * k), 0, 0.1, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+  }
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "e.bin", {});
+  const auto& ev = imp.flight.events;
+  ASSERT_EQ(ev.size(), 4u);
+  for (const auto& e : ev) EXPECT_EQ(e.t_us, 1000000u);
+  EXPECT_STREQ(ev[0].param_set.name, "WPNAV_SPEED");
+  EXPECT_EQ(ev[0].param_set.new_value, 800.0f);
+  EXPECT_STREQ(ev[1].param_set.name, "WPNAV_SPEED");
+  EXPECT_EQ(ev[1].param_set.old_value, 800.0f);
+  EXPECT_EQ(ev[1].param_set.new_value, 900.0f);
+  EXPECT_EQ(ev[2].param_set.new_value, 500.0f);
+  EXPECT_EQ(ev[3].param_set.old_value, core::ParamTable(core::Vehicle::kCopter).get(core::ParamId::PSC_VELXY_P));
+  EXPECT_EQ(ev[3].param_set.new_value, 3.0f);
+  ASSERT_EQ(imp.calibration.size(), 2u);
+  EXPECT_EQ(imp.calibration[0], "COMPASS_OFS_X=120 at 0.000 s");
+  EXPECT_NE(ardupilot_import_report(imp).find("sensor calibration (already applied by the vehicle"), std::string::npos);
 }
 
 TEST(DataflashImport, ModesMapByNumberAndUnknownModesAreWarnings) {
