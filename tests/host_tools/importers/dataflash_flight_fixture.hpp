@@ -18,6 +18,7 @@
 #include "host_tools/fieldsim/flight_tap.hpp"
 #include "host_tools/importers/imported_flight.hpp"
 #include "tests/host_tools/importers/dataflash_writer.hpp"
+#include "tests/host_tools/importers/logged_calibration.hpp"
 
 namespace rvp::test {
 
@@ -70,29 +71,6 @@ inline void ned_to_latlng(double n_m, double e_m, double* lat_deg, double* lng_d
   *lat_deg = kOriginLatDeg + n_m / kR * kDeg;
   *lng_deg = kOriginLngDeg + e_m / (kR * std::cos(kOriginLatDeg / kDeg)) * kDeg;
 }
-
-// The sensor calibration in effect (the flight's COMPASS_OFS_* / INS_ACCOFFS_* sets so far), and
-// the readings corrected by it as ArduPilot logs them: what the estimator computes from the raw
-// reading (core/control/sensor_calibration.hpp: the offset added to the field, subtracted from
-// the specific force), in the same float operations.
-struct SensorCalibrationState {
-  float mag_ofs_mgauss[3] = {0.0f, 0.0f, 0.0f};
-  float accel_offs_mps2[3] = {0.0f, 0.0f, 0.0f};
-  void note(const char* name, float value) {
-    const std::string n(name);
-    for (int k = 0; k < 3; ++k) {
-      const char axis = "XYZ"[k];
-      if (n == std::string("COMPASS_OFS_") + axis) mag_ofs_mgauss[k] = value;
-      if (n == std::string("INS_ACCOFFS_") + axis) accel_offs_mps2[k] = value;
-    }
-  }
-  float corrected_field_ga(const rvp::core::MagSample& m, int k) const {
-    return m.field_body_ga[k] + mag_ofs_mgauss[k] * 0.001f;
-  }
-  float corrected_accel_mps2(const rvp::core::ImuSample& imu, int k) const {
-    return imu.accel_body_mps2[k] - accel_offs_mps2[k];
-  }
-};
 
 class FlightToDataflash {
  public:
@@ -226,7 +204,7 @@ class FlightToDataflash {
   const FlightRecording& rec_;
   rvp::core::Vehicle vehicle_;
   DataflashWriter w_;
-  SensorCalibrationState calibration_;
+  LoggedCalibration calibration_;
 };
 
 }  // namespace rvp::test

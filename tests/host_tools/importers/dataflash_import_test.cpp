@@ -87,7 +87,7 @@ TEST(DataflashImport, QuadFlightImportsBackAsItFlew) {
   ASSERT_EQ(got.ticks.size(), f.rec.ticks.size());
   MaxError gps_pos, gps_vel, mag, est_pos, est_vel, att, motor;
   size_t fresh_mismatch = 0, gps_fresh = 0, next_event = 0;
-  rvp::test::SensorCalibrationState cal;  // the flight's calibration so far: in the logged readings
+  rvp::test::LoggedCalibration cal;  // the flight's calibration so far: in the logged readings
   bool calibrated = false;
   for (size_t k = 0; k < got.ticks.size(); ++k) {
     const ImportedTick& a = got.ticks[k];

@@ -16,6 +16,7 @@
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/fieldsim/flight_tap.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
+#include "tests/host_tools/importers/logged_calibration.hpp"
 #include "tests/host_tools/importers/ulog_writer.hpp"
 
 namespace rvp::test {
@@ -77,6 +78,9 @@ class FlightUlogWriter {
   static constexpr uint64_t kBootUs = 5000000;  // PX4 starts logging a few seconds after boot
 
   UlogWriter w{kBootUs - 1000};
+  // The flight's calibration so far: sensor_combined and vehicle_magnetometer carry the readings
+  // corrected by it, as PX4 logs them (the calibration itself has no PX4 parameter in our map).
+  LoggedCalibration calibration;
 
   FlightUlogWriter() {
     w.flag_bits();
@@ -118,7 +122,7 @@ class FlightUlogWriter {
     imu.u64(ts);
     for (float g : t.frame.imu.gyro_body_radps) imu.f32(g);
     imu.put<uint32_t>(2500).put<int32_t>(0);
-    for (float a : t.frame.imu.accel_body_mps2) imu.f32(a);
+    for (int i = 0; i < 3; ++i) imu.f32(calibration.corrected_accel_mps2(t.frame.imu, i));  // PX4 logs it calibrated
     imu.put<uint32_t>(2500).u8(0);  // trailing padding left out, as PX4 does
     w.data(kImu, imu);
     if (t.frame.gps.fresh) gps(ts, t.frame.gps);
@@ -128,7 +132,7 @@ class FlightUlogWriter {
     if (t.frame.mag.fresh) {
       UlogPayload m;
       m.u64(ts);
-      for (float v : t.frame.mag.field_body_ga) m.f32(v);
+      for (int i = 0; i < 3; ++i) m.f32(calibration.corrected_field_ga(t.frame.mag, i));
       w.data(kMag, m);
     }
     if (t.frame.range.fresh) {
@@ -204,6 +208,7 @@ inline std::vector<uint8_t> flight_to_ulog(const RecordingTap& flight, FlightUlo
     bool status_due = k == 0;
     while (next < flight.events.size() && flight.events[next].t_us <= t.frame.t_us) {
       const core::Event& e = flight.events[next++];
+      if (e.kind == core::EventKind::kParamSet) fw.calibration.note(e.param_set.name, e.param_set.new_value);
       if (e.kind == core::EventKind::kModeChange) mode = e.mode_change.new_mode;
       if (e.kind == core::EventKind::kArm) armed = e.arm.armed;
       status_due = status_due || e.kind == core::EventKind::kModeChange || e.kind == core::EventKind::kArm;

@@ -75,13 +75,23 @@ TEST(Px4Import, AFieldsimFlightImportsOntoItsOwnTicks) {
   ASSERT_GT(orig.size(), 20000u);
   ASSERT_EQ(f.ticks.size(), orig.size());
   double pos_err = 0, vel_err = 0, ang_err = 0, baro_err = 0, gps_err = 0, pos_sq = 0, vel_sq = 0;
+  test::LoggedCalibration cal;  // the flight's calibration so far, in PX4's logged readings
+  bool calibrated = false;
+  size_t next_event = 0;
+  const auto& events = square_flight().events;
   for (size_t k = 0; k < orig.size(); ++k) {
     const test::RecordedTick& o = orig[k];
     const ImportedTick& t = f.ticks[k];
     ASSERT_EQ(t.frame.t_us, FlightUlogWriter::kBootUs + o.frame.t_us) << k;
+    for (; next_event < events.size() && events[next_event].t_us <= o.frame.t_us; ++next_event) {
+      if (events[next_event].kind != EventKind::kParamSet) continue;
+      cal.note(events[next_event].param_set.name, events[next_event].param_set.new_value);
+      calibrated = calibrated || (std::string(events[next_event].param_set.name).rfind("INS_ACCOFFS_", 0) == 0 &&
+                                  events[next_event].param_set.new_value != 0.0f);
+    }
     for (int i = 0; i < 3; ++i) {
       ASSERT_EQ(t.frame.imu.gyro_body_radps[i], o.frame.imu.gyro_body_radps[i]) << k;
-      ASSERT_EQ(t.frame.imu.accel_body_mps2[i], o.frame.imu.accel_body_mps2[i]) << k;
+      ASSERT_EQ(t.frame.imu.accel_body_mps2[i], cal.corrected_accel_mps2(o.frame.imu, i)) << k;
       pos_sq += std::pow(t.estimate.pos_ned_m[i] - o.estimate.pos_ned_m[i], 2.0);
       vel_sq += std::pow(t.estimate.vel_ned_mps[i] - o.estimate.vel_ned_mps[i], 2.0);
       pos_err = std::max(pos_err, double(std::fabs(t.estimate.pos_ned_m[i] - o.estimate.pos_ned_m[i])));
@@ -103,9 +113,10 @@ TEST(Px4Import, AFieldsimFlightImportsOntoItsOwnTicks) {
     }
     if (o.frame.baro.fresh) baro_err = std::max(baro_err, double(std::fabs(t.frame.baro.alt_m - o.frame.baro.alt_m)));
     if (o.frame.mag.fresh) {
-      for (int i = 0; i < 3; ++i) EXPECT_EQ(t.frame.mag.field_body_ga[i], o.frame.mag.field_body_ga[i]) << k;
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(t.frame.mag.field_body_ga[i], cal.corrected_field_ga(o.frame.mag, i)) << k;
     }
   }
+  EXPECT_TRUE(calibrated) << "the fixture flight has no accelerometer calibration: the check above is vacuous";
   // Flat-earth round trip of double lat/lon: float precision of the metres.
   EXPECT_LT(gps_err, 1e-3);
   // Resampling: position and velocity logged at 50 Hz, attitude at 100 Hz, interpolated to 400 Hz.
@@ -198,7 +209,11 @@ TEST(Px4Import, ACorruptMessageMidFlightCostsOnlyTheStretchToTheNextSync) {
   EXPECT_LE(f.ticks.size(), orig.size());  // a gap under 0.5 s is held over, not cut out
   const ImportedTick& last = f.ticks.back();
   EXPECT_EQ(last.frame.t_us, FlightUlogWriter::kBootUs + orig.back().frame.t_us);
-  EXPECT_EQ(last.frame.imu.accel_body_mps2[2], orig.back().frame.imu.accel_body_mps2[2]);
+  test::LoggedCalibration cal;  // all of the flight's calibration is set long before its end
+  for (const Event& e : square_flight().events) {
+    if (e.kind == EventKind::kParamSet) cal.note(e.param_set.name, e.param_set.new_value);
+  }
+  EXPECT_EQ(last.frame.imu.accel_body_mps2[2], cal.corrected_accel_mps2(orig.back().frame.imu, 2));
   EXPECT_EQ(of_kinds(f.events, {EventKind::kArm}).size(), 2u);
 }
 
