@@ -60,7 +60,6 @@ class EventBuilder {
 
   void params() {
     const size_t dump = boot_dump_length();
-    std::map<std::string, float> current;  // the value the replayer will hold, per name
     for (size_t i = 0; i < s_.parm.size(); ++i) {
       const ApParm& p = s_.parm[i];
       const bool boot = i < dump;
@@ -81,18 +80,18 @@ class EventBuilder {
         out_.calibration.push_back(p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us));
         continue;
       }
-      const auto prev = current.find(p.name);
-      const float old_value = prev != current.end() ? prev->second : table_.default_value(id);
+      const float old_value = table_.get(id);
       if (boot && std::memcmp(&old_value, &p.value, sizeof old_value) == 0) continue;  // already ours
-      param_event(p, id, old_value);
+      // table_ holds what the replayer will: a value it refuses leaves the old one in place.
+      if (table_.set(id, p.value) != rvp::Status::kOk) {
+        const core::ParamInfo& info = core::ParamTable::info(id);
+        out_.warnings.push_back("PARM " + p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us) +
+                                " is outside our range [" + number_text(info.min) + ", " + number_text(info.max) +
+                                "] for " + p.name + "; the replayer will refuse it");
+      }
+      param_event(p, old_value);
       if (boot) ++out_.boot_set;
-      if (in_range(id, p.value)) current[p.name] = p.value;  // else the replayer keeps the old one
     }
-  }
-
-  static bool in_range(core::ParamId id, float v) {
-    const core::ParamInfo& info = core::ParamTable::info(id);
-    return v >= info.min && v <= info.max;  // false for NaN
   }
 
   // Every set is applied no earlier than the first tick (the first IMU sample): the boot dump's
@@ -100,13 +99,7 @@ class EventBuilder {
   // before the first sample right after them (equal times keep file order). Before arming, so
   // the what-if search sees them as candidates: a value tampered with days before this flight is
   // in this flight's log only in its boot dump.
-  void param_event(const ApParm& p, core::ParamId id, float old_value) {
-    if (!in_range(id, p.value)) {
-      const core::ParamInfo& info = core::ParamTable::info(id);
-      out_.warnings.push_back("PARM " + p.name + "=" + number_text(p.value) + " at " + seconds_text(p.t_us) +
-                              " is outside our range [" + number_text(info.min) + ", " + number_text(info.max) +
-                              "] for " + p.name + "; the replayer will refuse it");
-    }
+  void param_event(const ApParm& p, float old_value) {
     core::Event e{};
     e.t_us = s_.imu.empty() ? p.t_us : std::max(p.t_us, s_.imu.front().t_us);
     e.kind = core::EventKind::kParamSet;
@@ -221,7 +214,7 @@ class EventBuilder {
 
   const ArdupilotStreams& s_;
   core::Vehicle vehicle_;
-  core::ParamTable table_;
+  core::ParamTable table_;  // our defaults, then every set the replayer accepts, in file order
   LocalFrame origin_;
   float home_above_origin_m_ = 0.0f;
   std::vector<OrderedEvent> ev_;
