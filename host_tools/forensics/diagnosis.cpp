@@ -139,14 +139,10 @@ constexpr double kGuardS = 1.0;            // an impact accident itself is not c
 // Second-derivative smoothing (start_time.hpp), several scales: a slow ramp (0.03 gauss/s of
 // compass offset) needs a long window to stand out of the noise, an onset 2 s before the accident
 // (short spoofing) a short one, since the analysis stops a smoothing edge before the accident.
-// 0.2 s last: with no onset anywhere, the report plots the first scale's analysis (0.6 s).
+// 0.2 s (one GPS interval: no smoothing of the GPS-rate IMU curves) places a step 1.2 s before an
+// impact, which 0.6 s cannot (its edge). It is last: with no onset anywhere, the report plots the
+// first scale's analysis (0.6 s).
 constexpr double kStartSmoothS[] = {0.6, 1.0, 1.5, 2.0, 0.2};
-// Below this smoothing only a step (short spoofing's doublet) counts as an onset: 0.2 s (one
-// GPS interval, so no smoothing of the GPS-rate IMU curves) places a step 1.2 s before an impact,
-// which 0.6 s cannot (its edge), but a lone lobe there is as likely a manoeuvre's (a rover's turn
-// at 7.7 s, armed facing east) as a kink. A single outlier in e also makes a doublet; only the
-// kStartSigma threshold stands against it.
-constexpr double kStartRampMinSmoothS = 0.6;
 // An onset is an excursion beyond median + kStartSigma robust sigmas of |surge|; no threshold
 // relative to the largest peak: what the spoof does to the vehicle later (a spin, a crash
 // manoeuvre) is far larger than its onset and would hide it.
@@ -836,7 +832,6 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
       for (const auto& c : sa.start_time_curves(st.sensor, d.validation.verified, d.validation.spoofed)) {
         for (double smooth_s : kStartSmoothS) {
           StartTimeAnalysis a = detect_start_time(c.t, c.e, sa.t_cmp_end() + sa.guard_s(), start_options(sa.guard_s(), smooth_s));
-          if (smooth_s < kStartRampMinSmoothS && !a.step) a.start_s.reset();
           const bool earlier = a.start_s && (!sp.analysis.start_s || *a.start_s < *sp.analysis.start_s);
           if (sp.analysis.t_s.empty() || earlier) sp.analysis = std::move(a);
         }
