@@ -1,12 +1,11 @@
 // The model file round-trips (binary and text), carries the digest model.proto defines, and a
 // loader refuses edited, incomplete or foreign files.
-#include <unistd.h>
-
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "host_tools/sysid/model_file.hpp"
+#include "profile_flights.hpp"
 
 namespace rvp::sysid {
 namespace {
@@ -27,7 +26,7 @@ IdentifiedModel sample_quad() {
 }
 
 TEST(ModelFile, BinaryAndTextRoundTrip) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("rvp_model_" + std::to_string(::getpid()) + ".model")).string();
+  const std::string path = (std::filesystem::path(test::scratch_dir()) / "sample.model").string();
   const rvp::proto::VehicleModel p = to_proto(sample_quad());
   write_model_file(p, path);
   for (const std::string& f : {path, path + ".txt"}) {

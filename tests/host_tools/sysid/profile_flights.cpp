@@ -13,14 +13,31 @@
 
 namespace rvp::sysid::test {
 
+namespace {
+
+struct ScratchDir {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / ("rvp_sysid_" + std::to_string(::getpid()));
+  ScratchDir() { std::filesystem::create_directories(path); }
+  ~ScratchDir() {
+    std::error_code ignored;  // cleanup at exit: nothing useful to do if it fails
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+}  // namespace
+
+std::string scratch_dir() {
+  static const ScratchDir dir;
+  return dir.path.string();
+}
+
 std::string profile_dir(const std::string& scenario, uint64_t seed, double duration_s) {
   static std::map<std::string, std::string> cache;
   const std::string key = scenario + "/" + std::to_string(seed) + "/" + std::to_string(duration_s);
   const auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("rvp_sysid_" + std::to_string(::getpid())) /
-                       (scenario + "_s" + std::to_string(seed));
+  const fs::path dir = fs::path(scratch_dir()) / (scenario + "_s" + std::to_string(seed));
   rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/profile/" + scenario + ".txtpb");
   sc.set_duration_s(duration_s);
   rvp::fieldsim::FlyOptions opt;

@@ -9,6 +9,11 @@
 
 namespace rvp::sysid::test {
 
+// This test process's scratch directory under the system temp dir (created on first use). It is
+// removed with everything in it when the process exits: the profile flights alone are ~44 MB, and a
+// developer machine running the suite many times must not fill up.
+std::string scratch_dir();
+
 // Directory of the flight of scenarios/profile/<scenario>.txtpb with `seed`, flown for
 // `duration_s` (cached per process). The scenario's vehicle decides the rate.
 std::string profile_dir(const std::string& scenario, uint64_t seed, double duration_s);

@@ -1,7 +1,5 @@
 // A corrupt, truncated, foreign or too-short profile gives a clear error naming file, line and
 // what was expected; nothing is identified from it.
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,7 +23,7 @@ std::string slurp(const std::string& p) {
 }
 
 std::string write_temp(const std::string& name, const std::string& bytes) {
-  const fs::path p = fs::temp_directory_path() / ("rvp_sysid_err_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p = fs::path(test::scratch_dir()) / ("err_" + name);
   std::ofstream(p, std::ios::binary) << bytes;
   return p.string();
 }
