@@ -15,15 +15,19 @@ Ends with one line of accident counts per variant over the seeds.
   --sub 'payload_cda_m2: [\d.]+=>payload_cda_m2: 0.02'
 so that a setting can be measured without editing the file.
 
-usage: motivating_example_sweep.py [--rvplayer PATH] [--scenario FILE] [--variants a,b] [--sub R=>T]... [SEED ...]
+The flights go to a temporary directory that is removed at the end (about 10 MB per flight);
+--keep DIR keeps them in DIR instead.
+
+usage: motivating_example_sweep.py [--rvplayer PATH] [--scenario FILE] [--variants a,b] [--sub R=>T]... [--keep DIR] [SEED ...]
 """
-import argparse, csv, json, os, re, subprocess, tempfile
+import argparse, csv, json, os, re, shutil, subprocess, tempfile
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--rvplayer", default="build/host/host_tools/cli/rvplayer")
 ap.add_argument("--scenario", default="scenarios/motivating_example.txtpb")
 ap.add_argument("--variants", default="both,tamper,gust,both-irr")
 ap.add_argument("--sub", action="append", default=[], help="REGEX=>TEXT applied to the scenario text")
+ap.add_argument("--keep", help="keep the flights in this directory")
 ap.add_argument("seeds", nargs="*", type=int, default=[1, 2, 3, 4, 5])
 a = ap.parse_args()
 
@@ -46,7 +50,8 @@ g1 = g0 + sum(float(g.group(i)) for i in (2, 3, 4))
 cruise = float(re.search(r"takeoff_alt_m: ([\d.]+)", txt).group(1))
 variants = {"both": [], "tamper": ["--disable-gust", "0"], "gust": ["--disable-event", str(tampered)],
             "both-irr": ["--disable-event", str(irrelevant[0])] if irrelevant else []}
-work = tempfile.mkdtemp(prefix="motiv_sweep_")
+work = a.keep or tempfile.mkdtemp(prefix="motiv_sweep_")
+os.makedirs(work, exist_ok=True)
 if a.sub:
     a.scenario = os.path.join(work, "scenario.txtpb")
     open(a.scenario, "w").write(txt)
@@ -75,3 +80,5 @@ for seed in a.seeds:
     print(f"seed {seed} | " + " | ".join(cells), flush=True)
 print("accidents over seeds " + ",".join(map(str, a.seeds)) + ": " +
       " ".join(f"{name} {n}/{len(a.seeds)}" for name, n in crashes.items()), flush=True)
+if not a.keep:
+    shutil.rmtree(work)
