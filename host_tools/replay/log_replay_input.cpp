@@ -127,7 +127,10 @@ ReplayInput replay_input_from_log(const rvp::logfile::LogFile& log, const rvp::c
   in.boot.model_id = b.model_id();
   in.boot.model_digest = b.model_digest();
   const bool model_quad = model.vehicle == rvp::core::pb::VehicleType::kQuad;
-  if (model_quad != in.quad()) throw std::invalid_argument("the model is for another vehicle type than the log");
+  if (model_quad != in.quad()) {
+    throw std::invalid_argument(log.path + ": a " + (in.quad() ? "quad" : "rover") + " log, but the model (" +
+                                std::string(model.model_id.data(), model.model_id.size()) + ") is for a " + (model_quad ? "quad" : "rover"));
+  }
   in.model = replay_model_from(model);
   in.synth.has_rangefinder = in.quad();
   in.accident.definition.set_crash(true);
