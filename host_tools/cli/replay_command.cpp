@@ -117,6 +117,8 @@ int replay_run(const std::vector<std::string>& args) {
     for (size_t i = 0; i < in.events.size(); ++i) std::cout << i << "  " << rvp::replay::describe(in.events[i]) << "\n";
     return kExitOk;
   }
+  const std::string refused = rvp::replay::refused_threshold(policy, in.quad());
+  if (!refused.empty()) throw UsageError{"--set-threshold " + refused};
   for (int id : policy.disabled_events) {
     if (id >= static_cast<int>(in.events.size())) {
       throw UsageError{"--disable-event " + std::to_string(id) + ": the log has " + std::to_string(in.events.size()) +

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/control/param_table.hpp"
+
 namespace rvp::replay {
 namespace {
 
@@ -138,6 +140,27 @@ uint64_t hash(const ReplayPolicy& p) {
     h *= 0x100000001b3ULL;
   }
   return h;
+}
+
+std::string refused_threshold(const ReplayPolicy& p, bool quad) {
+  using rvp::core::ParamTable;
+  const char* vehicle = quad ? "quad" : "rover";
+  for (const auto& [name, value] : p.thresholds) {
+    ParamTable table(quad ? rvp::core::Vehicle::kCopter : rvp::core::Vehicle::kRover);
+    rvp::core::ParamId id{};
+    if (table.find(name.c_str(), &id) != rvp::Status::kOk) {
+      return name + ": not a parameter of the " + vehicle + " (ArduPilot names, e.g. " +
+             (quad ? "FS_CRASH_ANGLE" : "CRASH_ANGLE") + ")";
+    }
+    if (table.set(id, value) != rvp::Status::kOk) {
+      const rvp::core::ParamInfo& info = ParamTable::info(id);
+      std::ostringstream os;
+      os << name << "=" << value << ": outside its range [" << info.min << ", " << info.max << "]";
+      if (info.units[0] != '\0') os << " " << info.units;
+      return os.str();
+    }
+  }
+  return "";
 }
 
 }  // namespace rvp::replay

@@ -85,6 +85,10 @@ SensorSource parse_sensor_source(const std::string& s);
 // "gps=recorded,imu=off" into p.sensors; sensor names imu gps baro mag rangefinder.
 // Throws std::invalid_argument naming the bad item.
 void parse_sensor_sources(const std::string& spec, SensorSources* out);
+// Why the autopilot would refuse one of p.thresholds: a name that is no parameter of this vehicle,
+// or a value outside the parameter's range (what ParamTable::set checks); "" if it takes them all.
+// A replay with a refused threshold runs as if it were not there, so callers reject the policy.
+std::string refused_threshold(const ReplayPolicy& p, bool quad);
 
 }  // namespace rvp::replay
 

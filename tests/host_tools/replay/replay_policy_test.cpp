@@ -70,5 +70,21 @@ TEST(ReplayPolicy, ParsesSensorSpecs) {
   EXPECT_THROW(parse_sensor_sources("gps", &s), std::invalid_argument);
 }
 
+TEST(ReplayPolicy, ThresholdsTheAutopilotWouldRefuseAreNamed) {
+  ReplayPolicy p;
+  p.thresholds["CRASH_ANGLE"] = 40.0f;
+  EXPECT_EQ(refused_threshold(p, /*quad=*/false), "");
+  p.thresholds["CRASH_ANGLE"] = 400.0f;
+  const std::string range = refused_threshold(p, false);
+  EXPECT_NE(range.find("CRASH_ANGLE=400"), std::string::npos) << range;
+  EXPECT_NE(range.find("[0, 180] deg"), std::string::npos) << range;
+  p.thresholds.clear();
+  p.thresholds["FS_CRASH_ANGLE"] = 45.0f;  // the copter's crash check: not on the rover
+  EXPECT_EQ(refused_threshold(p, /*quad=*/true), "");
+  EXPECT_NE(refused_threshold(p, false).find("not a parameter of the rover"), std::string::npos);
+  p.thresholds["NOPE"] = 1.0f;
+  EXPECT_NE(refused_threshold(p, true).find("NOPE: not a parameter of the quad"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rvp::replay
