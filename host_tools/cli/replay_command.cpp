@@ -40,7 +40,8 @@ void replay_help(std::ostream& out) {
          "                          mag rangefinder; sources synthesised recorded off)\n"
          "  --set-threshold N=V     replace parameter / safety-check threshold N by V for the whole\n"
          "                          replay (recorded sets of N are ignored); repeatable\n"
-         "  --sync-every K          synchronise the state at every K-th state record (default 1)\n"
+         "  --sync-every K          synchronise the state at every K-th state record (default 1;\n"
+         "                          0 = no synchronisation, as --no-sync)\n"
          "  --no-sync               no state synchronisation\n"
          "  --sync-source S         what a sync writes: recorded (the state record; default) or\n"
          "                          correction (the correction the vanilla replay needed there:\n"
@@ -86,7 +87,11 @@ int replay_run(const std::vector<std::string>& args) {
         throw UsageError{std::string("--sensor: ") + e.what()};
       }
     } else if (a == "--set-threshold") policy.thresholds.insert(parse_threshold(value()));
-    else if (a == "--sync-every") policy.sync_every = std::max(1, parse_int(a, value()));
+    else if (a == "--sync-every") {
+      const int k = parse_int(a, value());  // refuses negatives
+      if (k == 0) policy.state_sync = false;
+      else policy.sync_every = k;
+    }
     else if (a == "--no-sync") policy.state_sync = false;
     else if (a == "--sync-source") {
       try {
@@ -96,7 +101,10 @@ int replay_run(const std::vector<std::string>& args) {
       }
     }
     else if (a == "--variant") policy.controller_variant = value();
-    else if (a == "--extra") options.extra_s = parse_double(a, value());
+    else if (a == "--extra") {
+      options.extra_s = parse_double(a, value());
+      if (!(options.extra_s >= 0.0)) throw UsageError{"--extra needs seconds >= 0, got '" + args[i] + "'"};
+    }
     else if (a == "--list-events") list = true;
     else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option '" + a + "'"};
     else if (log_path.empty()) log_path = a;
