@@ -111,7 +111,7 @@ int eval_run(const std::vector<std::string>& args) {
 }  // namespace
 
 const Command& eval_command() {
-  static const Command c{"eval", "benchmarks: sim-speed (simulated s per CPU s on one core)", eval_help, eval_run};
+  static const Command c{"eval", "benchmarks: sim-speed, log-size, attacks (Table VIII), replay-accuracy, -fidelity, -speed", eval_help, eval_run};
   return c;
 }
 
