@@ -25,6 +25,11 @@ constexpr int kMaxNesting = 16;
 // hostile file must not make the reader build millions of column names.
 constexpr size_t kMaxLeavesPerTopic = 4096;
 constexpr size_t kMaxLeavesPerFile = 1u << 20;
+// Fields (array elements, nested structs) the reader expands over a whole file, far beyond a real
+// log (PX4 logs some hundred topics of tens to hundreds of fields). The leaf caps alone do not
+// bound the work: every topic added is expanded anew, and one of nested structs of padding only
+// costs thousands of expansions without a leaf.
+constexpr size_t kMaxExpandedFieldsPerFile = 1u << 21;
 // A data message may be this much longer than its format (alignment a future logger might add)
 // before its size field is taken for corrupt.
 constexpr size_t kDataSlackBytes = 8;
@@ -141,8 +146,10 @@ struct Layout {
 
 class Flattener {
  public:
-  Flattener(const std::map<std::string, UlogFormat>& formats, Layout* layout, std::vector<std::string>* names)
-      : formats_(formats), layout_(layout), names_(names) {}
+  // `budget`: fields the file may still expand (kMaxExpandedFieldsPerFile), shared by its topics.
+  Flattener(const std::map<std::string, UlogFormat>& formats, Layout* layout, std::vector<std::string>* names,
+            size_t* budget)
+      : formats_(formats), layout_(layout), names_(names), budget_(budget) {}
 
   void add_format(const UlogFormat& f, const std::string& prefix, int depth) {
     if (depth > kMaxNesting) {
@@ -171,20 +178,32 @@ class Flattener {
       }
       nested = &it->second;
     }
+    if (basic && padding) {  // no columns: all its bytes at once, whatever the array's length
+      layout_->size += bsize * static_cast<size_t>(count);
+      if (layout_->size > kMaxPayloadBytes) layout_->ok = false;
+      return;
+    }
     for (int i = 0; i < count && layout_->ok; ++i) {
+      if (*budget_ == 0) {
+        layout_->ok = false;
+        return;
+      }
+      --*budget_;
       std::string name = prefix + field.name;
       if (field.array_len != 0) name += "[" + std::to_string(i) + "]";
       if (basic) {
-        if (!padding) {
-          if (prefix.empty() && field.name == "timestamp" && b == Basic::kUint64) {
-            layout_->timestamp_leaf = static_cast<int>(layout_->leaves.size());
-          }
-          layout_->leaves.push_back({static_cast<uint32_t>(layout_->size), b});
-          names_->push_back(name);
+        if (prefix.empty() && field.name == "timestamp" && b == Basic::kUint64) {
+          layout_->timestamp_leaf = static_cast<int>(layout_->leaves.size());
         }
+        layout_->leaves.push_back({static_cast<uint32_t>(layout_->size), b});
+        names_->push_back(name);
         layout_->size += bsize;
       } else {
+        // A nested format of no bytes is no uORB struct; an array of it, nested in another, would
+        // cost the product of the array lengths in work and add nothing.
+        const size_t before = layout_->size;
         add_format(*nested, name + ".", depth + 1);
+        if (layout_->size == before) layout_->ok = false;
       }
       if (layout_->size > kMaxPayloadBytes || layout_->leaves.size() > kMaxLeavesPerTopic) layout_->ok = false;
     }
@@ -193,6 +212,7 @@ class Flattener {
   const std::map<std::string, UlogFormat>& formats_;
   Layout* layout_;
   std::vector<std::string>* names_;
+  size_t* budget_;
 };
 
 class Parser {
@@ -461,7 +481,7 @@ class Parser {
     if (it == f_.formats.end()) {
       layout.ok = false;
     } else {
-      Flattener(f_.formats, &layout, &t.columns).add_format(it->second, "", 0);
+      Flattener(f_.formats, &layout, &t.columns, &expand_budget_).add_format(it->second, "", 0);
     }
     if (total_leaves_ + layout.leaves.size() > kMaxLeavesPerFile) layout.ok = false;
     if (layout.ok) total_leaves_ += layout.leaves.size();
@@ -552,6 +572,7 @@ class Parser {
   uint64_t last_t_us_ = 0;
   size_t data_appended_at_ = SIZE_MAX;
   size_t total_leaves_ = 0;
+  size_t expand_budget_ = kMaxExpandedFieldsPerFile;
 };
 
 }  // namespace

@@ -4,12 +4,14 @@
 //     defaults), info / multi-info, logged strings, dropouts;
 //   - a torn last message, a corrupt size field (resync at the sync message), an unknown type and
 //     a msg_id never added are skipped and counted, and the messages after them still read;
-//   - a file that is not a ULog is refused with the byte offset and what was expected there.
+//   - a file that is not a ULog is refused with the byte offset and what was expected there;
+//   - hostile formats (empty nested structs, huge padding in many topics) cost bounded work.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "host_tools/importers/ulog_reader.hpp"
 #include "tests/host_tools/importers/ulog_writer.hpp"
@@ -284,19 +286,45 @@ TEST(UlogReader, UnknownIncompatibleFlagsAreRefused) {
   }
 }
 
-TEST(UlogReader, ACyclicOrUnknownNestedFormatIsCountedNotFollowed) {
+// An empty format in an array in an array ("hollow") once made the reader expand 999999 x 999999
+// fields: a hang on a 60-byte file (found reading the reader while fuzzing; ulog_fuzz reproduces it).
+TEST(UlogReader, ACyclicUnknownOrEmptyNestedFormatIsCountedNotFollowed) {
   UlogWriter w;
   w.flag_bits();
   w.format("loop:uint64_t timestamp;loop inner;");
   w.format("orphan:uint64_t timestamp;missing m;");
+  w.format("empty:");
+  w.format("mid:empty[999999] e;");
+  w.format("hollow:uint64_t timestamp;mid[999999] m;");
   w.add_logged(0, 1, "loop");
   w.add_logged(0, 2, "orphan");
+  w.add_logged(0, 3, "hollow");
   w.data(1, UlogPayload().u64(5));
   w.data(2, UlogPayload().u64(6));
+  w.data(3, UlogPayload().u64(7));
   const UlogFile f = parse_ulog(w.bytes, "cyclic.ulg");
-  EXPECT_EQ(f.stats.bad_formats, 2u);
+  EXPECT_EQ(f.stats.bad_formats, 3u);
   EXPECT_EQ(f.topic("loop")->messages, 1u);
   EXPECT_TRUE(f.topic("loop")->samples.empty());
+  EXPECT_EQ(f.topic("hollow")->messages, 1u);
+  EXPECT_TRUE(f.topic("hollow")->columns.empty());
+}
+
+// Every topic added is expanded anew, and a struct of padding only adds no leaf: without a bound
+// over the file, a 1 MB file of such topics costs ~10^10 field expansions (a hang). The first
+// topics expand as usual; once the file's budget is spent, the rest are counted bad.
+TEST(UlogReader, TheFieldsAFileExpandsAreBounded) {
+  UlogWriter w;
+  w.flag_bits();
+  w.format("pad:uint8_t _padding0;");
+  w.format("top:uint64_t timestamp;pad[65000] p;");
+  for (int i = 0; i < 40; ++i) w.add_logged(static_cast<uint8_t>(i), static_cast<uint16_t>(i), "top");
+  const UlogFile f = parse_ulog(w.bytes, "padded.ulg");
+  ASSERT_EQ(f.topics.size(), 40u);
+  EXPECT_EQ(f.topics.front().columns, std::vector<std::string>{"timestamp"});
+  EXPECT_GT(f.stats.bad_formats, 0u);
+  EXPECT_LT(f.stats.bad_formats, 40u);
+  EXPECT_TRUE(f.topics.back().columns.empty());
 }
 
 }  // namespace
