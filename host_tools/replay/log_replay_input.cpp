@@ -1,9 +1,9 @@
 #include "host_tools/replay/log_replay_input.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -202,11 +202,20 @@ AccidentSpec accident_spec_from(const rvp::proto::Scenario& scenario) {
 
 namespace {
 
-// "origin:line: key: what", the line being the one the match starts on.
+constexpr const char* kJsonSpace = " \t\n\v\f\r";
+constexpr const char* kNumberChars = "-0123456789.eE+";
+
+// "origin:line: key: what", the line being the one `at` is on.
 [[noreturn]] void accident_json_error(const std::string& text, const std::string& origin, size_t at,
                                       const std::string& key, const std::string& what) {
   const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   throw std::runtime_error(origin + ":" + std::to_string(line) + ": \"" + key + "\": " + what);
+}
+
+// A token quoted in an error: a damaged file's may be megabytes long.
+std::string quoted_token(const std::string& token) {
+  return "'" + (token.size() > 40 ? token.substr(0, 40) + "...' (" + std::to_string(token.size()) + " characters)"
+                                  : token + "'");
 }
 
 // A JSON number as written by `rvplayer fly` (finite, no trailing garbage).
@@ -220,34 +229,81 @@ double accident_json_number(const std::string& text, const std::string& origin, 
     used = 0;
   }
   if (used != token.size() || !std::isfinite(v)) {
-    accident_json_error(text, origin, at, key, "expected a finite number, found '" + token + "'");
+    accident_json_error(text, origin, at, key, "expected a finite number, found " + quoted_token(token));
   }
   return v;
+}
+
+size_t skip_space(const std::string& text, size_t at) {
+  const size_t p = text.find_first_not_of(kJsonSpace, at);
+  return p == std::string::npos ? text.size() : p;
+}
+
+// The characters from `at` on that are (accept) or are not (!accept) in `set`.
+std::string span_of(const std::string& text, size_t at, const char* set, bool accept) {
+  const size_t end = accept ? text.find_first_not_of(set, at) : text.find_first_of(set, at);
+  return text.substr(at, (end == std::string::npos ? text.size() : end) - at);
+}
+
+// The offset of the first "key" that a ':' follows (whitespace aside), and in *value that of its
+// value; npos if there is none. Plain scans, not std::regex: libstdc++'s matcher recurses once per
+// character, and a token of 50 KB (8 KB in an ASan build) overflowed the stack.
+size_t key_at(const std::string& text, const std::string& key, size_t* value) {
+  const std::string quoted = "\"" + key + "\"";
+  for (size_t k = text.find(quoted); k != std::string::npos; k = text.find(quoted, k + 1)) {
+    const size_t colon = skip_space(text, k + quoted.size());
+    if (colon < text.size() && text[colon] == ':') {
+      *value = skip_space(text, colon + 1);
+      return k;
+    }
+  }
+  return std::string::npos;
+}
+
+// "[n, e, d]" at `at`: the three number tokens and their offsets; false unless brackets and commas.
+bool number_triple_at(const std::string& text, size_t at, std::array<std::string, 3>* tokens,
+                      std::array<size_t, 3>* offsets) {
+  if (at >= text.size() || text[at] != '[') return false;
+  for (size_t k = 0; k < 3; ++k) {
+    (*offsets)[k] = skip_space(text, at + 1);  // after the '[' or the ','
+    (*tokens)[k] = span_of(text, (*offsets)[k], kNumberChars, true);
+    at = skip_space(text, (*offsets)[k] + (*tokens)[k].size());
+    if (at >= text.size() || text[at] != (k < 2 ? ',' : ']')) return false;
+  }
+  return true;
 }
 
 }  // namespace
 
 void parse_accident_json(const std::string& text, const std::string& origin, AccidentSpec* spec) {
-  std::smatch m;
-  auto at = [&](size_t group) { return static_cast<size_t>(m.position(group)); };
-  if (std::regex_search(text, m, std::regex("\"accident\"\\s*:\\s*(true|false)"))) {
-    spec->recorded_happened = m[1] == "true";
-  } else if (std::regex_search(text, m, std::regex("\"accident\"\\s*:\\s*([^\\s,}]*)"))) {
-    accident_json_error(text, origin, at(1), "accident", "expected true or false, found '" + m[1].str() + "'");
+  size_t v = 0;
+  if (key_at(text, "accident", &v) != std::string::npos) {
+    const std::string token = span_of(text, v, ",}\t\n\v\f\r ", false);
+    if (token != "true" && token != "false") {
+      accident_json_error(text, origin, v, "accident", "expected true or false, found " + quoted_token(token));
+    }
+    spec->recorded_happened = token == "true";
   }
-  if (std::regex_search(text, m, std::regex("\"kind\"\\s*:\\s*\"([^\"]*)\""))) {
-    spec->recorded_kind = m[1] == "none" ? "" : m[1].str();
+  if (key_at(text, "kind", &v) != std::string::npos && v < text.size() && text[v] == '"') {
+    const size_t close = text.find('"', v + 1);
+    if (close != std::string::npos) {
+      const std::string kind = text.substr(v + 1, close - v - 1);
+      spec->recorded_kind = kind == "none" ? "" : kind;
+    }
   }
-  if (std::regex_search(text, m, std::regex("\"t_s\"\\s*:\\s*([-0-9.eE+]*)"))) {
-    spec->recorded_t_s = accident_json_number(text, origin, at(1), "t_s", m[1]);
+  if (key_at(text, "t_s", &v) != std::string::npos) {
+    spec->recorded_t_s = accident_json_number(text, origin, v, "t_s", span_of(text, v, kNumberChars, true));
   }
-  const std::string num = "\\s*([-0-9.eE+]*)\\s*";
-  if (std::regex_search(text, m, std::regex("\"pos_ned_m\"\\s*:\\s*\\[" + num + "," + num + "," + num + "\\]"))) {
+  const size_t pos_key = key_at(text, "pos_ned_m", &v);
+  if (pos_key != std::string::npos) {
+    std::array<std::string, 3> tokens;
+    std::array<size_t, 3> offsets{};
+    if (!number_triple_at(text, v, &tokens, &offsets)) {
+      accident_json_error(text, origin, pos_key, "pos_ned_m", "expected [north, east, down] in metres");
+    }
     std::array<double, 3> p{};
-    for (size_t k = 0; k < 3; ++k) p[k] = accident_json_number(text, origin, at(k + 1), "pos_ned_m", m[k + 1]);
+    for (size_t k = 0; k < 3; ++k) p[k] = accident_json_number(text, origin, offsets[k], "pos_ned_m", tokens[k]);
     spec->genuine_pos_ned_m = p;
-  } else if (std::regex_search(text, m, std::regex("\"pos_ned_m\"\\s*:"))) {
-    accident_json_error(text, origin, at(0), "pos_ned_m", "expected [north, east, down] in metres");
   }
 }
 

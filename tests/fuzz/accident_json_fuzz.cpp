@@ -12,8 +12,9 @@
 #include "host_tools/replay/log_replay_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  // std::regex recurses per character on some patterns; bound the input like a real file's size.
-  if (size > 4096) return 0;
+  // Far beyond a real file (~600 bytes); the parser itself has no limit (it scans, and once used
+  // std::regex, which overflowed the stack on a 50 KB token: the old 4 KiB bound here hid that).
+  if (size > 65536) return 0;
   const std::string text(reinterpret_cast<const char*>(data), size);
   rvp::replay::AccidentSpec spec;
   try {

@@ -64,5 +64,28 @@ TEST(AccidentJson, MalformedValuesNameFileLineAndKey) {
   EXPECT_NE(e.find("\"pos_ned_m\": expected [north, east, down]"), std::string::npos) << e;
 }
 
+// A damaged or hostile file's long runs are read in one pass: std::regex, which read the file
+// before, recursed per character and a 50 KB token overflowed the stack (8 KB under ASan; the
+// fuzz target reads at most 4 KiB, so it never saw this). The error quotes a token's start only.
+TEST(AccidentJson, LongTokensAndRunsOfSpaceAreReadWithoutRecursion) {
+  const std::string run(200000, '1');
+  std::string e = error_of("{\"t_s\": " + run + "}");
+  EXPECT_NE(e.find("\"t_s\": expected a finite number, found '1111"), std::string::npos) << e.substr(0, 200);
+  EXPECT_NE(e.find("(200000 characters)"), std::string::npos) << e.substr(0, 200);
+  EXPECT_LT(e.size(), 200u);
+  e = error_of("{\"accident\": " + std::string(200000, 'x') + "}");
+  EXPECT_NE(e.find("\"accident\": expected true or false"), std::string::npos) << e.substr(0, 200);
+  AccidentSpec s;
+  const std::string space(200000, ' ');
+  parse_accident_json("{\"kind\":" + space + "\"" + std::string(200000, 'k') + "\", \"pos_ned_m\": [" + space + "1," +
+                          space + "2 ,3" + space + "], \"t_s\":" + space + "4.5}",
+                      "a.json", &s);
+  EXPECT_EQ(s.recorded_kind.size(), 200000u);
+  ASSERT_TRUE(s.genuine_pos_ned_m.has_value());
+  EXPECT_EQ((*s.genuine_pos_ned_m)[1], 2.0);
+  EXPECT_EQ((*s.genuine_pos_ned_m)[2], 3.0);
+  EXPECT_EQ(s.recorded_t_s, 4.5);
+}
+
 }  // namespace
 }  // namespace rvp::replay
