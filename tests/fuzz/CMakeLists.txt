@@ -7,14 +7,17 @@ endif()
 
 # rvp_fuzz_target(NAME LIBS lib... SOURCES src...): a libFuzzer target. The parsers' own sources
 # are compiled into it, not only the harness, so that they get the coverage and sanitizer
-# instrumentation (the rvp_* libraries are built without it).
+# instrumentation (the rvp_* libraries are built without it). UBSan's vptr check is off: it needs
+# the type info of every polymorphic class, and core/storage/platform are built without RTTI
+# (rvp_embedded_flags), so a call through e.g. a RamBlockDevice of rvp_storage was reported as a
+# call on an object of the wrong type on every input (offload_frames_fuzz could not run at all).
 function(rvp_fuzz_target name)
   cmake_parse_arguments(F "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr)
 endfunction()
 
 # HIL playback input: sensors.bin + hil_inputs.bin (core/hil).
