@@ -147,6 +147,7 @@ constexpr double kStartSmoothS[] = {0.6, 1.0, 1.5, 2.0, 0.2};
 // relative to the largest peak: what the spoof does to the vehicle later (a spin, a crash
 // manoeuvre) is far larger than its onset and would hide it.
 constexpr double kStartSigma = 6.0;
+constexpr const char* kNedAxis[3] = {"north", "east", "down"};
 
 using rvp::core::EstimatorSources;
 
@@ -232,6 +233,8 @@ class SpoofingAnalysis {
   // verify it, and the start time is then stated under the assumption that it is genuine.
   struct Curve {
     std::vector<double> t, e;
+    std::string what;  // what e is, for the report: "GPS north - IMU track north"
+    std::string unit;  // of e
   };
   std::vector<Curve> start_time_curves(ScgSensor s, const std::vector<ScgSensor>& verified,
                                        const std::vector<ScgSensor>& spoofed) {
@@ -242,6 +245,8 @@ class SpoofingAnalysis {
       const std::vector<StateReplaySample> tr = imu_track(in_, sources_without(spoofed), t_cmp_end_);
       ++replays;
       out.resize(2);
+      out[0] = {{}, {}, "GPS north - IMU track north", "m"};
+      out[1] = {{}, {}, "GPS east - IMU track east", "m"};
       size_t j = 0;
       for (const Reading& g : readings(ScgSensor::kGps)) {
         const double t_true = g.t - gps_delay_s_;  // the fix is that old
@@ -288,6 +293,12 @@ class SpoofingAnalysis {
     const std::vector<StateReplaySample> rp = imu_track(in_, sources_without(spoofed), t_cmp_end_);
     ++replays;
     std::vector<Curve> out(6);
+    for (size_t i = 0; i < 3; ++i) {
+      out[i].what = std::string("GPS velocity change - IMU track acceleration, ") + kNedAxis[i];
+      out[i].unit = "m/s^2";
+      out[i + 3].what = std::string("GPS velocity - IMU track velocity, ") + kNedAxis[i];
+      out[i + 3].unit = "m/s";
+    }
     double t_prev = -1.0, v_prev[3] = {0.0, 0.0, 0.0};
     size_t j = 0;
     for (const replay::RawSensorSample& r : in_.raw_sensors) {
@@ -338,6 +349,12 @@ class SpoofingAnalysis {
     const std::vector<StateReplaySample> rp = replay_state(in_, o);
     ++replays;
     std::vector<Curve> out(4);
+    out[0].what = "compass heading - gyro yaw";
+    out[0].unit = "rad";
+    for (size_t i = 0; i < 3; ++i) {
+      out[i + 1].what = std::string("compass field, ") + kNedAxis[i];
+      out[i + 1].unit = "gauss";
+    }
     for (const StateReplaySample& x : rp) {
       if (!in_span(x.t_s) || std::isnan(x.mag_heading_rad)) continue;
       const double d = wrap_pi(x.mag_heading_rad - x.euler_rad[2]);
@@ -376,6 +393,8 @@ class SpoofingAnalysis {
       rp = replay_state(in_, o);
     }
     Curve c;
+    c.what = s == ScgSensor::kImu ? "IMU track yaw - GPS course" : "compass heading - GPS course";
+    c.unit = "rad";
     size_t j = 0;
     double heading = std::nan("");
     for (const replay::RawSensorSample& r : in_.raw_sensors) {
@@ -430,7 +449,9 @@ class SpoofingAnalysis {
       att = replay_state(in_, ro);
       ++replays;
     }
-    return height_difference(s, att, readings(v), v == ScgSensor::kGps ? gps_delay_s_ : 0.0);
+    Curve c = height_difference(s, att, readings(v), v == ScgSensor::kGps ? gps_delay_s_ : 0.0);
+    c.what = std::string(sensor_name(s)) + " height - " + sensor_name(v) + " height (down)";
+    return c;
   }
 
   // Height of s minus the IMU's own track's (imu_track: no aiding sensor feeds it), z down. The
@@ -448,7 +469,9 @@ class SpoofingAnalysis {
       r.p[2] = x.pos_ned_m[2];
       ref.push_back(r);
     }
-    return height_difference(s, tr, ref, 0.0);
+    Curve c = height_difference(s, tr, ref, 0.0);
+    c.what = std::string(sensor_name(s)) + " height - IMU track height (down)";
+    return c;
   }
 
   // s's heights (the rangefinder's tilt-corrected by att's attitude) minus ref's read `lag` later.
@@ -469,6 +492,7 @@ class SpoofingAnalysis {
       }
     }
     Curve c;
+    c.unit = "m";
     size_t j = 0;
     for (const Reading& m : mine) {
       double p[3];
@@ -833,7 +857,12 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
         for (double smooth_s : kStartSmoothS) {
           StartTimeAnalysis a = detect_start_time(c.t, c.e, sa.t_cmp_end() + sa.guard_s(), start_options(sa.guard_s(), smooth_s));
           const bool earlier = a.start_s && (!sp.analysis.start_s || *a.start_s < *sp.analysis.start_s);
-          if (sp.analysis.t_s.empty() || earlier) sp.analysis = std::move(a);
+          if (sp.analysis.t_s.empty() || earlier) {
+            sp.analysis = std::move(a);
+            sp.curve = c.what;
+            sp.curve_unit = c.unit;
+            sp.smooth_s = smooth_s;
+          }
         }
       }
       sp.start_s = sp.analysis.start_s;

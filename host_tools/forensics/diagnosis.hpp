@@ -78,7 +78,12 @@ struct SpoofedSensor {
   ScgSensor sensor = ScgSensor::kGps;
   bool conservative = false;        // unverifiable, not shown spoofed by a check
   std::optional<double> start_s;
+  // The start-time analysis shown as evidence: the earliest onset over every curve and smoothing
+  // scale (or, with none, the first curve at the first scale), what that curve is and its scale.
   StartTimeAnalysis analysis;
+  std::string curve;       // e.g. "GPS north - IMU track north"
+  std::string curve_unit;  // of the curve, e.g. "m"
+  double smooth_s = 0.0;
 };
 
 struct Diagnosis {

@@ -11,6 +11,7 @@ namespace {
 
 using rvp::forensics::Diagnosis;
 using rvp::forensics::RootCauseSolution;
+using rvp::forensics::SpoofedSensor;
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "null";
@@ -98,6 +99,29 @@ std::string state_plots(const Diagnosis& d, const rvp::replay::ReplayInput& in) 
   return o;
 }
 
+// The start time's evidence in one sentence: which curve, at which scale, how far above its
+// threshold (a barely significant onset is weaker evidence than one far above it).
+std::string onset_evidence(const SpoofedSensor& sp) {
+  const auto& a = sp.analysis;
+  const std::string name = rvp::forensics::sensor_name(sp.sensor);
+  if (!a.start_s) {
+    return name + ": no onset placed (no excursion of the second derivative above its threshold " + num(a.threshold) +
+           " that ends before the accident, on any curve or smoothing scale); plotted: " + sp.curve + " at " +
+           num(sp.smooth_s) + " s";
+  }
+  return name + ": onset at t=" + num(*a.start_s) + " s from " + sp.curve + " smoothed over " + num(sp.smooth_s) +
+         " s, as a " + (a.step ? "step (doublet of the second derivative)" : "kink (first peak of the second derivative)") +
+         ": peak " + num(a.peak) + " vs threshold " + num(a.threshold) + " (" + num(a.threshold > 0.0 ? a.peak / a.threshold : 0.0) +
+         "x)";
+}
+
+std::string start_evidence_json(const SpoofedSensor& s) {
+  if (!s.start_s) return "null";
+  const auto& a = s.analysis;
+  return "{\"curve\":" + quoted(s.curve) + ",\"unit\":" + quoted(s.curve_unit) + ",\"smooth_s\":" + num(s.smooth_s) +
+         ",\"shape\":" + quoted(a.step ? "step" : "kink") + ",\"peak\":" + num(a.peak) + ",\"threshold\":" + num(a.threshold) + "}";
+}
+
 std::string spoofing_plots(const Diagnosis& d) {
   std::string o;
   for (const auto& sp : d.spoofed) {
@@ -114,10 +138,13 @@ std::string spoofing_plots(const Diagnosis& d) {
       for (double v : a.error_smooth) { elo = std::min(elo, v); ehi = std::max(ehi, v); }
       top.push_back({"detected start", "#000000", {*a.start_s, *a.start_s}, {elo, ehi}});
     }
+    const std::string unit = sp.curve_unit.empty() ? "?" : sp.curve_unit;
     SvgPlotSpec s1;
-    s1.title = std::string("Replay error, recorded ") + rvp::forensics::sensor_name(sp.sensor) + " vs clean (m)";
+    s1.title = std::string(rvp::forensics::sensor_name(sp.sensor)) + ": replay error e(t), " + sp.curve + " (" + unit +
+               "), smoothed over " + num(sp.smooth_s) + " s";
     SvgPlotSpec s2;
-    s2.title = "Second derivative of the replay error (m/s^2)";
+    s2.title = "Second derivative of e (" + unit + "/s^2)";
+    o += "<p>" + html_escape(onset_evidence(sp)) + "</p>\n";
     o += svg(svg_line_plot(s1, top), s1.width_px, s1.height_px);
     o += svg(svg_line_plot(s2, bottom), s2.width_px, s2.height_px);
   }
@@ -209,7 +236,8 @@ std::string diagnosis_json(const Diagnosis& d) {
        }) + "},\n";
   o += "\"spoofed\":" + json_array(d.spoofed, [](const SpoofedSensor& s) {
          return "{\"sensor\":" + quoted(sensor_name(s.sensor)) + ",\"conservative\":" + (s.conservative ? "true" : "false") +
-                ",\"start_s\":" + (s.start_s ? num(*s.start_s) : std::string("null")) + "}";
+                ",\"start_s\":" + (s.start_s ? num(*s.start_s) : std::string("null")) +
+                ",\"start_evidence\":" + start_evidence_json(s) + "}";
        }) + "\n";
   return o + "}\n";
 }

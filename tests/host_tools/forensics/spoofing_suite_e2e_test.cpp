@@ -109,6 +109,11 @@ TEST_P(SpoofingSuite, NamesEverySpoofedSensorAndNoGenuineOne) {
     ASSERT_TRUE(named->start_s.has_value()) << sensor_name(truth[k]) << ": " << describe(d);
     EXPECT_LE(std::fabs(*named->start_s - t_attack[k]), 1.0)
         << sensor_name(truth[k]) << " start " << *named->start_s << " s vs attack " << t_attack[k];
+    // The report's evidence names the curve and scale that placed it, above its threshold.
+    EXPECT_FALSE(named->curve.empty());
+    EXPECT_FALSE(named->curve_unit.empty());
+    EXPECT_GT(named->smooth_s, 0.0);
+    EXPECT_GT(named->analysis.peak, named->analysis.threshold);
   }
 }
 
