@@ -119,7 +119,9 @@ int fly_run(const std::vector<std::string>& args) {
       return kExitFailure;
     }
     if ((model.vehicle == rvp::core::pb::VehicleType::kQuad) != (sc.vehicle() == rvp::proto::VEHICLE_QUAD)) {
-      std::cerr << "rvplayer fly: " << model_path << " is a model for another vehicle type\nnothing written\n";
+      const bool model_quad = model.vehicle == rvp::core::pb::VehicleType::kQuad;
+      std::cerr << "rvplayer fly: " << model_path << " is a " << (model_quad ? "quad" : "rover") << " model, the scenario flies a "
+                << (model_quad ? "rover" : "quad") << "\nnothing written\n";
       return kExitFailure;
     }
     // One configuration for the on-board log here and for its HIL playback on the firmware
