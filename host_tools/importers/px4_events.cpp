@@ -119,10 +119,12 @@ std::map<uint16_t, PlannedItem> planned_items(const TopicSeries& s) {
             lon = s.col("longitude"), alt = s.col("altitude"), rel = s.col("altitude_is_relative"),
             hold = s.col("time_inside");
   for (size_t i = 0; i < s.size(); ++i) {
-    const double q = s.at(i, seq);
-    if (!(q >= 0.0 && q < 65536.0)) continue;
+    const double q = s.at(i, seq), c = s.at(i, cmd);
+    // Both are uint16_t in PX4's format; NaN (a short message, no such column) or a value out of
+    // range (a hostile format's float) is no item, and casting it would be undefined.
+    if (!(q >= 0.0 && q < 65536.0) || !(c >= 0.0 && c < 65536.0)) continue;
     PlannedItem it;
-    it.cmd = static_cast<uint16_t>(s.at(i, cmd));
+    it.cmd = static_cast<uint16_t>(c);
     it.lat_deg = s.at(i, lat);
     it.lon_deg = s.at(i, lon);
     it.alt_m = s.at(i, alt);
@@ -191,7 +193,8 @@ void import_px4_status(const UlogFile& log, ImportedFlight* f) {
       }
     }
     const double a = s.at(i, arming);
-    const bool now_armed = std::isfinite(a) && px4_armed(static_cast<int>(a));
+    // arming_state is a uint8_t: NaN or a value out of its range (undefined to cast) is not armed.
+    const bool now_armed = a >= 0.0 && a < 256.0 && px4_armed(static_cast<int>(a));
     if (now_armed != armed) f->events.push_back(arm_event(s.t_us(i), now_armed));
     armed = now_armed;
   }

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -333,6 +334,40 @@ TEST(Px4Import, AnImuGapGetsNoTicksAndAWarning) {
   EXPECT_EQ(f.ticks[39].frame.t_us, 1097500u);
   EXPECT_EQ(f.ticks[40].frame.t_us, 11000000u);
   EXPECT_TRUE(has_warning(f, "sensor_combined gap of 9.90"));
+}
+
+// nav_cmd and arming_state are integers in PX4's formats; a hostile file may declare them float
+// and log NaN or 1e30 (NaN also when the column is missing: the minimised fuzz input had nav_cmd
+// renamed), whose cast to an integer was undefined (found by ulog_fuzz, UBSan). Such an
+// item is not imported and such a state is not armed; the valid ones around them still are.
+TEST(Px4Import, NonIntegerMissionCommandsAndArmingStatesAreNotImported) {
+  UlogWriter w = imu_log();
+  w.format("vehicle_status:uint64_t timestamp;uint8_t nav_state;float arming_state;");
+  w.format("navigator_mission_item:uint64_t timestamp;uint16_t sequence_current;float nav_cmd;");
+  add_imu_samples(&w, 400, 400);
+  w.add_logged(0, 1, "vehicle_status");
+  w.add_logged(0, 2, "navigator_mission_item");
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float arming[] = {2.0f, nan, 2.0f, 1e30f, 2.0f};  // 2: ARMING_STATE_ARMED
+  const float nav_cmd[] = {16.0f, nan, 1e30f, -1.0f, 22.0f};
+  for (uint16_t i = 0; i < 5; ++i) {
+    const uint64_t t = 1100000u + 100000u * i;
+    w.data(1, UlogPayload().u64(t).put<uint8_t>(3).f32(arming[i]));
+    w.data(2, UlogPayload().u64(t).put<uint16_t>(i).f32(nav_cmd[i]));
+  }
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "non_integer.ulg"), {});
+  const std::vector<Event> arms = of_kinds(f.events, {EventKind::kArm});
+  ASSERT_EQ(arms.size(), 5u);  // armed, not, armed, not, armed
+  for (size_t i = 0; i < arms.size(); ++i) {
+    EXPECT_EQ(arms[i].arm.armed, i % 2 == 0) << i;
+    EXPECT_EQ(arms[i].t_us, 1100000u + 100000u * i) << i;
+  }
+  const std::vector<Event> items = of_kinds(f.events, {EventKind::kMissionItem});
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0].mission.seq, 0u);
+  EXPECT_EQ(items[0].mission.cmd, 16u);
+  EXPECT_EQ(items[1].mission.seq, 4u);
+  EXPECT_EQ(items[1].mission.cmd, 22u);
 }
 
 TEST(Px4Import, PwmOutputsAreNormalisedWithTheVehiclesRange) {
