@@ -11,12 +11,15 @@ endif()
 # the type info of every polymorphic class, and core/storage/platform are built without RTTI
 # (rvp_embedded_flags), so a call through e.g. a RamBlockDevice of rvp_storage was reported as a
 # call on an object of the wrong type on every input (offload_frames_fuzz could not run at all).
+# -fno-sanitize-recover as in the RVP_SANITIZE builds: a UBSan report is a crash with its input
+# saved, not a line in the output that the run goes on past.
 function(rvp_fuzz_target name)
   cmake_parse_arguments(F "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr
+                                          -fno-sanitize-recover=all)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr)
 endfunction()
 
