@@ -1,6 +1,7 @@
 // PX4 parameter, status and mission events (see px4_events.hpp).
 #include "host_tools/importers/px4_events.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -157,7 +158,9 @@ uint16_t mission_total(const TopicSeries& result, size_t fallback) {
     const double v = result.at(i, c);
     if (v > total && v < 65536.0) total = v;
   }
-  return static_cast<uint16_t>(total > 0.0 ? total : static_cast<double>(fallback));
+  // Without a total, the highest item's seq + 1: 65536 for a (corrupt) seq 65535, which no
+  // uint16_t holds (the cast was undefined; ulog_fuzz, UBSan).
+  return static_cast<uint16_t>(total > 0.0 ? total : static_cast<double>(std::min<size_t>(fallback, 65535)));
 }
 
 }  // namespace

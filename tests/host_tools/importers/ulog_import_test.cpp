@@ -370,6 +370,21 @@ TEST(Px4Import, NonIntegerMissionCommandsAndArmingStatesAreNotImported) {
   EXPECT_EQ(items[1].mission.cmd, 22u);
 }
 
+// Without mission_result, the item count is the highest seq + 1; a seq of 65535 made 65536,
+// cast to uint16_t undefined (found by ulog_fuzz, UBSan; it came out as a count of 0 on x86-64).
+TEST(Px4Import, AnItemAtTheLastSequenceNumberKeepsACount) {
+  UlogWriter w = imu_log();
+  w.format("navigator_mission_item:uint64_t timestamp;uint16_t sequence_current;uint16_t nav_cmd;");
+  add_imu_samples(&w, 400, 400);
+  w.add_logged(0, 1, "navigator_mission_item");
+  w.data(1, UlogPayload().u64(1100000).put<uint16_t>(65535).put<uint16_t>(16));
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "last_seq.ulg"), {});
+  const std::vector<Event> items = of_kinds(f.events, {EventKind::kMissionItem});
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0].mission.seq, 65535u);
+  EXPECT_EQ(items[0].mission.count, 65535u);
+}
+
 TEST(Px4Import, PwmOutputsAreNormalisedWithTheVehiclesRange) {
   for (const bool with_params : {true, false}) {
     UlogWriter w = imu_log();
