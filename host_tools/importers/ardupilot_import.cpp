@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "host_tools/importers/ardupilot_ticks.hpp"
+#include "host_tools/importers/tick_grid.hpp"
 
 namespace rvp::importers {
 
@@ -160,12 +161,15 @@ void keep_streams_monotonic(ArdupilotStreams& s, std::vector<std::string>& w) {
   if (dropped > 0) w.push_back(std::to_string(dropped) + " sensor/estimate/output samples went back in time and were dropped");
 }
 
+// The ticks cover the IMU's span less its gaps (tick_grid.hpp): that is what must fit.
 void check_span(const ArdupilotStreams& s, const std::string& name, double max_s) {
-  const double span_s = static_cast<double>(s.imu.back().t_us - s.imu.front().t_us) * 1e-6;
-  if (span_s > max_s) {
-    throw std::runtime_error(name + ": the IMU samples span " + std::to_string(span_s) + " s (TimeUS " +
+  const double covered_s =
+      static_cast<double>(covered_us(s.imu.size(), [&](size_t i) { return s.imu[i].t_us; }, kMaxImuGapUs)) * 1e-6;
+  if (covered_s > max_s) {
+    throw std::runtime_error(name + ": the IMU samples cover " + std::to_string(covered_s) + " s (TimeUS " +
                              std::to_string(s.imu.front().t_us) + " to " + std::to_string(s.imu.back().t_us) +
-                             "), more than the " + std::to_string(max_s) + " s a flight is expected to last");
+                             ", gaps over " + std::to_string(kMaxImuGapUs / 1000) + " ms left out), more than the " +
+                             std::to_string(max_s) + " s a flight is expected to last");
   }
 }
 

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "host_tools/importers/tick_grid.hpp"
 
 namespace rvp::importers {
 
@@ -226,10 +229,17 @@ std::vector<ImportedTick> build_ardupilot_ticks(const ArdupilotStreams& s, Impor
                         " us: each tick holds the latest IMU sample at or before it");
   }
   TickBuilder b(s, vehicle, origin, pwm, st);
-  const uint64_t t0 = s.imu.front().t_us;
-  const uint64_t t1 = s.imu.back().t_us;
-  ticks.resize(static_cast<size_t>((t1 - t0) / period_us + 1));
-  for (size_t k = 0; k < ticks.size(); ++k) b.tick(t0 + k * period_us, ticks[k]);
+  std::vector<TickGridGap> gaps;
+  const std::vector<uint64_t> times =
+      tick_grid(s.imu.size(), [&](size_t i) { return s.imu[i].t_us; }, period_us, kMaxImuGapUs, &gaps);
+  for (const TickGridGap& g : gaps) {
+    char what[96];
+    std::snprintf(what, sizeof what, "IMU gap of %.3f s after TimeUS %.3f s: no ticks in it",
+                  static_cast<double>(g.length_us) * 1e-6, static_cast<double>(g.after_us) * 1e-6);
+    warnings->push_back(what);
+  }
+  ticks.resize(times.size());
+  for (size_t k = 0; k < ticks.size(); ++k) b.tick(times[k], ticks[k]);
   return ticks;
 }
 

@@ -10,15 +10,12 @@
 #include "host_tools/importers/px4_events.hpp"
 #include "host_tools/importers/px4_geo_origin.hpp"
 #include "host_tools/importers/px4_series.hpp"
+#include "host_tools/importers/tick_grid.hpp"
 
 namespace rvp::importers {
 namespace {
 
 constexpr int kDownwardFacing = 25;  // distance_sensor.orientation ROTATION_DOWNWARD_FACING
-// Across an IMU gap longer than this (a logging dropout, a corrupt timestamp) the grid restarts
-// at the next sample instead of inventing seconds of ticks with a stale IMU.
-constexpr uint64_t kMaxImuGapUs = 500000;
-
 std::string hz(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f Hz", v);
@@ -344,25 +341,15 @@ class TickBuilder {
   double baro_zero_m_ = 0.0;
 };
 
-// The grid: every dt_us over the IMU's samples, restarted at the next sample after a long gap.
+// The grid over the IMU's samples (tick_grid.hpp), each gap a warning.
 std::vector<uint64_t> tick_times(const TopicSeries& imu, uint64_t dt_us, ImportedFlight* f) {
-  std::vector<uint64_t> ticks;
-  size_t next = 0;  // first sample after the current tick
-  uint64_t t = imu.t_us(0);
-  const uint64_t last = imu.t_us(imu.size() - 1);
-  while (true) {
-    ticks.push_back(t);
-    if (last - t < dt_us) break;  // (not t + dt_us > last: a corrupt timestamp near 2^64 would wrap)
-    while (next < imu.size() && imu.t_us(next) <= t) ++next;
-    t += dt_us;
-    if (next < imu.size() && imu.t_us(next) > t && imu.t_us(next) - ticks.back() > kMaxImuGapUs) {
-      char what[96];
-      std::snprintf(what, sizeof what, "sensor_combined gap of %.3f s after t = %.3f s: no ticks in it",
-                    static_cast<double>(imu.t_us(next) - ticks.back()) * 1e-6,
-                    static_cast<double>(ticks.back()) * 1e-6);
-      f->warnings.push_back(what);
-      t = imu.t_us(next);
-    }
+  std::vector<TickGridGap> gaps;
+  std::vector<uint64_t> ticks = tick_grid(imu.size(), [&](size_t i) { return imu.t_us(i); }, dt_us, kMaxImuGapUs, &gaps);
+  for (const TickGridGap& g : gaps) {
+    char what[96];
+    std::snprintf(what, sizeof what, "sensor_combined gap of %.3f s after t = %.3f s: no ticks in it",
+                  static_cast<double>(g.length_us) * 1e-6, static_cast<double>(g.after_us) * 1e-6);
+    f->warnings.push_back(what);
   }
   return ticks;
 }

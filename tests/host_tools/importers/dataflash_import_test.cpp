@@ -479,6 +479,50 @@ TEST(DataflashImport, TicksSpanTheImuSamplesOnTheLoopGrid) {
   EXPECT_EQ(imp.flight.loop_rate_hz, 400.0);
 }
 
+// A hole in the IMU samples (logging paused, a jump of TimeUS) costs no ticks: the grid restarts
+// at the next sample, as the PX4 import's does, and says so. Six hours of held readings would
+// be 8.6 million ticks (~1.4 GB) of a vehicle that was not logging.
+TEST(DataflashImport, AnImuGapCostsNoTicksAndIsWarned) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  const uint64_t hole_us = 60000000;  // a minute: the old grid would hold 24,000 ticks through it
+  for (uint64_t start : {uint64_t{1000000}, 1000000 + hole_us}) {
+    for (int k = 0; k <= 400; ++k) {  // 1 s at 400 Hz on either side of the hole
+      w.write(ids::kImu, {start + uint64_t(2500 * k), 0, 0.0, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+    }
+  }
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "gap.bin", {});
+  ASSERT_EQ(imp.flight.ticks.size(), 802u);
+  EXPECT_EQ(imp.flight.ticks[400].frame.t_us, 2000000u);
+  EXPECT_EQ(imp.flight.ticks[401].frame.t_us, 1000000 + hole_us);  // restarted at the next sample
+  const auto& ws = imp.flight.warnings;
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) {
+    return s.find("IMU gap of 59.000 s after TimeUS 2.000 s") != std::string::npos;
+  })) << ::testing::PrintToString(ws);
+}
+
+// The longest flight an import takes (max_duration_s) is counted in time the ticks cover: the
+// IMU span less its gaps, since a gap costs nothing.
+TEST(DataflashImport, TheDurationLimitCountsTheTimeTheTicksCover) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  for (uint64_t start : {uint64_t{1000000}, uint64_t{61000000}}) {
+    for (int k = 0; k <= 400; ++k) {
+      w.write(ids::kImu, {start + uint64_t(2500 * k), 0, 0.0, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+    }
+  }
+  ArdupilotImportOptions opt;
+  opt.max_duration_s = 3.0;  // the span is 61 s, the samples cover 2 s
+  EXPECT_EQ(import_ardupilot(w.bytes(), "gap.bin", opt).flight.ticks.size(), 802u);
+  opt.max_duration_s = 1.5;
+  try {
+    (void)import_ardupilot(w.bytes(), "gap.bin", opt);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("gap.bin: the IMU samples cover 2.0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DataflashImport, SlowImuIsHeldAndItsRateWarned) {
   DataflashWriter w;
   rvp::test::define_ardupilot_formats(w);
