@@ -105,9 +105,9 @@ std::string onset_evidence(const SpoofedSensor& sp) {
   const auto& a = sp.analysis;
   const std::string name = rvp::forensics::sensor_name(sp.sensor);
   if (!a.start_s) {
-    return name + ": no onset placed (no excursion of the second derivative above its threshold " + num(a.threshold) +
-           " that ends before the accident, on any curve or smoothing scale); plotted: " + sp.curve + " at " +
-           num(sp.smooth_s) + " s";
+    return name + ": no onset placed (on no curve and at no smoothing does the second derivative make an excursion "
+           "above its threshold that ends before the accident); plotted: " + sp.curve + " smoothed over " +
+           num(sp.smooth_s) + " s, threshold " + num(a.threshold);
   }
   return name + ": onset at t=" + num(*a.start_s) + " s from " + sp.curve + " smoothed over " + num(sp.smooth_s) +
          " s, as a " + (a.step ? "step (doublet of the second derivative)" : "kink (first peak of the second derivative)") +
