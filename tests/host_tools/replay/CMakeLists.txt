@@ -9,3 +9,7 @@ rvp_add_gtest(host_tools_replay_e2e_test
   LIBS rvp_replay_eval rvp_sysid HOST_ONLY)
 target_compile_definitions(host_tools_replay_e2e_test PRIVATE RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_include_directories(host_tools_replay_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid)
+# The CLI's argument checks on a real rover log (a few seconds: rover flights are 50 Hz).
+add_test(NAME host_tools_replay_cli
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_replay_test.sh $<TARGET_FILE:rvplayer>
+          ${CMAKE_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_work)
