@@ -195,10 +195,13 @@ int replay_fidelity(const BenchArgs& b) {
   }
   struct Row {
     int mask;
-    TraceError replay_vs_refly, refly_vs_all;
+    TraceError replay_vs_refly, refly_vs_all, replay_vs_refly_est, refly_est_vs_all;
   };
   std::vector<Row> rows(8);
-  std::vector<std::vector<rvp::replay::StateSample>> refly(8);
+  // Each re-flight's ground truth and its full-rate on-board estimate: the estimate is what the
+  // paper's re-execution traces are (the vehicle's own states) and is free of the GPS wander
+  // that sits between estimate and truth in every replay (the log floor of replay-accuracy).
+  std::vector<std::vector<rvp::replay::StateSample>> refly(8), refly_est(8);
   std::vector<ReplayPolicy> policies(8);
   for (int mask = 0; mask < 8; ++mask) {
     // A what-if leaves the recorded path: synchronise by the vanilla replay's corrections, not
@@ -216,7 +219,9 @@ int replay_fidelity(const BenchArgs& b) {
       for (int i = 0; i < 3; ++i) {
         if ((mask >> i) & 1) opt.disabled_events.insert(sc.event_size() - 3 + i);
       }
-      refly[static_cast<size_t>(mask)] = rvp::replay::record_flight(sc, qm, opt).truth;
+      RecordedFlight f = rvp::replay::record_flight(sc, qm, opt);
+      refly[static_cast<size_t>(mask)] = std::move(f.truth);
+      refly_est[static_cast<size_t>(mask)] = std::move(f.estimate);
     }
   };
   unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : b.threads;
@@ -225,13 +230,16 @@ int replay_fidelity(const BenchArgs& b) {
   work();
   for (std::thread& t : pool) t.join();
   std::printf("what-if fidelity (paper Fig. 11): square mission, updates A=WP_YAW_BEHAVIOR 0 @12 s, B=WPNAV_ACCEL 250 @10 s, C=LAND_SPEED 30 @20 s\n");
-  std::printf("disabled | replay vs re-flight: mean_pos max_pos mean_att max_att | re-flight vs no update disabled: same\n");
+  std::printf("disabled | replay vs re-flight truth: mean_pos max_pos mean_att max_att | re-flight truth vs no update disabled: same |"
+              " replay vs re-flight on-board estimate: same | re-flight estimate vs no update disabled: same\n");
   for (int mask = 0; mask < 8; ++mask) {
     Row& r = rows[static_cast<size_t>(mask)];
     const auto& o = outs[static_cast<size_t>(mask)];
     const uint64_t t_end = o.trace.empty() ? 0 : o.trace.back().t_us;
     r.replay_vs_refly = rvp::replay::trace_error(o.trace, refly[static_cast<size_t>(mask)], 1000000, t_end);
     r.refly_vs_all = rvp::replay::trace_error(refly[static_cast<size_t>(mask)], refly[0], 1000000, t_end);
+    r.replay_vs_refly_est = rvp::replay::trace_error(o.trace, refly_est[static_cast<size_t>(mask)], 1000000, t_end);
+    r.refly_est_vs_all = rvp::replay::trace_error(refly_est[static_cast<size_t>(mask)], refly_est[0], 1000000, t_end);
     std::string label;
     for (int i = 0; i < 3; ++i) {
       if ((mask >> i) & 1) label += static_cast<char>('A' + i);
@@ -239,6 +247,8 @@ int replay_fidelity(const BenchArgs& b) {
     std::printf("%-8s |", label.empty() ? "-" : label.c_str());
     print_error("", r.replay_vs_refly);
     print_error("", r.refly_vs_all);
+    print_error("", r.replay_vs_refly_est);
+    print_error("", r.refly_est_vs_all);
     std::printf("\n");
   }
   return kExitOk;
@@ -297,6 +307,7 @@ void replay_benchmark_help(std::ostream& out) {
          "              error of the vanilla replay vs the ground truth, and of the no-disturbance baseline\n"
          "  replay-fidelity --quad-model F   square mission with three parameter updates: every subset\n"
          "              disabled in replay vs the field simulator re-flying with that subset disabled\n"
+         "              (its ground truth, and its full-rate on-board estimate)\n"
          "  replay-speed --quad-model F [--runs N]   single-core replay speed (quad 400 Hz) and the\n"
          "              executor's 2-thread speed-up\n";
 }
