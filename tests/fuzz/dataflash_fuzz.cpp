@@ -1,9 +1,10 @@
 // libFuzzer target: hostile bytes as an ArduPilot DataFlash log (host_tools/importers). Every
 // field of every decoded message is read through each accessor; then the whole import runs as a
 // quad and as a rover (streams, events, ticks) and its report renders. Any input must decode or
-// throw DataflashError; an import must give strictly increasing ticks on its loop grid and
-// time-ordered events, or throw std::runtime_error. Crashes, sanitizer reports, hangs, other
-// exceptions and broken invariants are bugs. Seed corpus: the importer test's fixtures, e.g.
+// throw DataflashError; an import must give ticks on its loop grid (restarting only after an
+// IMU gap) and time-ordered events (imported_flight_invariants.hpp), or throw
+// std::runtime_error. Crashes, sanitizer reports, hangs, other exceptions and broken invariants
+// are bugs. Seed corpus: the importer test's fixtures, e.g.
 // `RVP_DATAFLASH_FIXTURE_DIR=corpus host_tools_importers_dataflash_import_test` then cut them
 // (`head -c 16384 corpus/quad_square.bin > corpus/q16k`).
 #include <cstddef>
@@ -14,6 +15,7 @@
 
 #include "host_tools/importers/ardupilot_import.hpp"
 #include "host_tools/importers/dataflash_reader.hpp"
+#include "tests/fuzz/imported_flight_invariants.hpp"
 
 namespace {
 
@@ -34,23 +36,13 @@ void decode_every_field(const std::vector<uint8_t>& bytes) {
   }
 }
 
-void check_invariants(const imp::ImportedFlight& f) {
-  const uint64_t period_us = f.vehicle == imp::ImportedVehicle::kRover ? 20000 : 2500;
-  for (size_t k = 1; k < f.ticks.size(); ++k) {
-    if (f.ticks[k].frame.t_us != f.ticks[k - 1].frame.t_us + period_us) std::abort();
-  }
-  for (size_t i = 1; i < f.events.size(); ++i) {
-    if (f.events[i].t_us < f.events[i - 1].t_us) std::abort();
-  }
-}
-
 void import_as(const std::vector<uint8_t>& bytes, bool rover) {
   imp::ArdupilotImportOptions opt;
   opt.rover = rover;
   opt.max_duration_s = 5.0;  // keeps a damaged TimeUS from asking for gigabytes of ticks (and runs fast)
   try {
     const imp::ArdupilotImport r = imp::import_ardupilot(bytes, "fuzz.bin", opt);
-    check_invariants(r.flight);
+    if (!rvp::fuzz::imported_flight_is_well_formed(r.flight)) std::abort();
     (void)imp::ardupilot_import_report(r);
   } catch (const std::runtime_error&) {
   }

@@ -1,8 +1,9 @@
 // libFuzzer target: PX4 ULog files (host_tools/importers: ulog_reader + the px4_* import) on
 // arbitrary bytes. Any input must either parse, or throw UlogError; a parsed log must either
-// import (as a quad and as a rover) into ticks with strictly increasing times and the report must
-// render, or import_px4 must throw UlogError (no sensor_combined). Crashes, sanitizer reports,
-// hangs, other exceptions and non-monotonic ticks are bugs. Seed corpus: ULogs written by
+// import (as a quad and as a rover) into ticks on the loop grid and time-ordered events
+// (imported_flight_invariants.hpp) and the report must render, or import_px4 must throw UlogError
+// (no sensor_combined). Crashes, sanitizer reports, hangs, other exceptions and broken
+// invariants are bugs. Seed corpus: ULogs written by
 // tests/host_tools/importers/ulog_writer.hpp, e.g. the fixtures of ulog_import_test (a short
 // flight is enough: `head -c 8192`).
 #include <cstddef>
@@ -13,6 +14,7 @@
 #include "host_tools/importers/px4_import.hpp"
 #include "host_tools/importers/px4_import_report.hpp"
 #include "host_tools/importers/ulog_reader.hpp"
+#include "tests/fuzz/imported_flight_invariants.hpp"
 
 namespace {
 
@@ -25,12 +27,7 @@ void import_as(const imp::UlogFile& log, imp::ImportedVehicle v) {
   } catch (const imp::UlogError&) {
     return;
   }
-  for (size_t i = 1; i < f.ticks.size(); ++i) {
-    if (f.ticks[i].frame.t_us <= f.ticks[i - 1].frame.t_us) std::abort();
-  }
-  for (size_t i = 1; i < f.events.size(); ++i) {
-    if (f.events[i].t_us < f.events[i - 1].t_us) std::abort();
-  }
+  if (!rvp::fuzz::imported_flight_is_well_formed(f)) std::abort();
   (void)imp::px4_import_report(log, f);
 }
 
