@@ -5,7 +5,8 @@
 // logfile::OnboardLogSink) over the ticks and events and writes an onboard.rvlog.
 //
 // What an importer must fill, and how:
-//   - ticks at loop_rate_hz (400 Hz quad, 50 Hz rover), strictly increasing t_us: the IMU of that
+//   - ticks at loop_rate_hz (400 Hz quad, 50 Hz rover), strictly increasing t_us, one period apart
+//     except where the grid restarts after an IMU gap (tick_grid.hpp): the IMU of that
 //     tick (nearest or interpolated sample), the other sensors marked fresh only on the tick a new
 //     reading arrived, the autopilot's state estimate (interpolated between its log samples, NED
 //     from the EKF origin, body rates from the gyro), the motor outputs normalised to 0..1
