@@ -67,12 +67,16 @@ void eval_help(std::ostream& out) {
   replay_benchmark_help(out);
 }
 
+// Every benchmark `rvplayer eval` runs, for the messages that name them.
+constexpr const char* kBenchmarks =
+    "sim-speed, log-size, attacks, replay-accuracy, replay-fidelity, replay-speed";
+
 int eval_run(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError{"missing benchmark name (sim-speed)"};
+  if (args.empty()) throw UsageError{std::string("missing benchmark name (one of: ") + kBenchmarks + ")"};
   if (is_replay_benchmark(args[0])) return run_replay_benchmark(args);
   if (args[0] == "attacks") return run_attack_eval(args);
   if (args[0] == "log-size") return run_log_size_bench(std::vector<std::string>(args.begin() + 1, args.end()));
-  if (args[0] != "sim-speed") throw UsageError{"unknown benchmark '" + args[0] + "' (known: sim-speed)"};
+  if (args[0] != "sim-speed") throw UsageError{"unknown benchmark '" + args[0] + "' (known: " + kBenchmarks + ")"};
   int runs = 5;
   std::string file;
   for (size_t i = 1; i < args.size(); ++i) {

@@ -3,7 +3,8 @@
 # stays a few seconds (rover flights are 50 Hz): a rover model identified from short profile
 # flights, the suite c01 + p02 copied from scenarios/attacks, and the table must score both
 # cases as true positives with no false positive or negative, for RVPlayer and with MAYDAY's
-# row present; a missing or empty suite directory must fail with exit status 1 and say why.
+# row present; a missing or empty suite directory must fail with exit status 1 and say why; an
+# unknown or missing benchmark name is a usage error naming every benchmark.
 # Registered in ctest as host_tools_eval_attacks_cli.
 # usage: cli_eval_attacks_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
 set -eu
@@ -38,5 +39,17 @@ for bad in "$WORK/nonexistent" "$WORK/empty"; do
   set -e
   [ "$rc" -eq 1 ] || fail "suite $bad: exit $rc, want 1"
   grep -q "suite '$bad'" "$WORK/err.txt" || fail "suite $bad: the message does not name the suite: $(cat "$WORK/err.txt")"
+done
+
+# A wrong or missing benchmark name is a usage error (exit 2) that lists every benchmark there is.
+for args in "nosuch" ""; do
+  set +e
+  "$RVP" eval $args > "$WORK/err.txt" 2>&1
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "eval '$args': exit $rc, want 2"
+  for b in sim-speed log-size attacks replay-accuracy replay-fidelity replay-speed; do
+    grep -q "$b" "$WORK/err.txt" || fail "eval '$args': the message does not list $b: $(cat "$WORK/err.txt")"
+  done
 done
 echo "eval attacks CLI: ok"
