@@ -203,6 +203,7 @@ AccidentSpec accident_spec_from(const rvp::proto::Scenario& scenario) {
 namespace {
 
 constexpr const char* kJsonSpace = " \t\n\v\f\r";
+constexpr double kMaxAccidentTimeS = 1.0e7;  // 115 days
 constexpr const char* kNumberChars = "-0123456789.eE+";
 
 // "origin:line: key: what", the line being the one `at` is on.
@@ -292,7 +293,16 @@ void parse_accident_json(const std::string& text, const std::string& origin, Acc
     }
   }
   if (key_at(text, "t_s", &v) != std::string::npos) {
-    spec->recorded_t_s = accident_json_number(text, origin, v, "t_s", span_of(text, v, kNumberChars, true));
+    const std::string token = span_of(text, v, kNumberChars, true);
+    const double t_s = accident_json_number(text, origin, v, "t_s", token);
+    // The replay turns it into microseconds since boot (uint64_t): a negative or huge time would
+    // be undefined there, and no log of ours spans more than days.
+    if (t_s < 0.0 || t_s > kMaxAccidentTimeS) {
+      accident_json_error(text, origin, v, "t_s",
+                          "expected seconds since boot, 0 to " + std::to_string(static_cast<long>(kMaxAccidentTimeS)) +
+                              ", found " + quoted_token(token));
+    }
+    spec->recorded_t_s = t_s;
   }
   const size_t pos_key = key_at(text, "pos_ned_m", &v);
   if (pos_key != std::string::npos) {

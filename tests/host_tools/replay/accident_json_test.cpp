@@ -60,6 +60,12 @@ TEST(AccidentJson, MalformedValuesNameFileLineAndKey) {
   EXPECT_NE(e.find("'1.5.2'"), std::string::npos) << e;
   e = error_of("{\n\n\"accident\": yes}");
   EXPECT_NE(e.find(":3: \"accident\": expected true or false"), std::string::npos) << e;
+  // A time the replay could not turn into microseconds since boot (undefined for a negative or
+  // huge double) is refused, not replayed.
+  e = error_of("{\n\"accident\": true, \"kind\": \"oscillation\",\n\"t_s\": 1e30}");
+  EXPECT_NE(e.find(":3: \"t_s\": expected seconds since boot, 0 to 10000000, found '1e30'"), std::string::npos) << e;
+  e = error_of("{\"t_s\": -0.5}");
+  EXPECT_NE(e.find("expected seconds since boot"), std::string::npos) << e;
   e = error_of("{\"pos_ned_m\": [1, 2]}");
   EXPECT_NE(e.find("\"pos_ned_m\": expected [north, east, down]"), std::string::npos) << e;
 }
