@@ -30,6 +30,14 @@ constexpr size_t kMaxLeavesPerFile = 1u << 20;
 // bound the work: every topic added is expanded anew, and one of nested structs of padding only
 // costs thousands of expansions without a leaf.
 constexpr size_t kMaxExpandedFieldsPerFile = 1u << 21;
+// A name in a format (the topic's, a field's, a type's) is a C identifier in PX4, a few tens of
+// bytes. The ULog spec states no limit, but it gives the key of an I/M/P message ("type name") a
+// one-byte length, so no name longer than 255 bytes fits there: a longer one is no PX4 format.
+constexpr size_t kMaxNameBytes = 255;
+// Bytes of column names a file may build, over all its topics (an instance counts anew). A real log
+// needs some MB (a few hundred topics of up to some hundred leaves of tens of bytes); the leaf caps
+// alone allow 2^20 leaves of names nested 16 deep, gigabytes from a 64 KB file.
+constexpr size_t kMaxColumnNameBytesPerFile = 32u << 20;
 // A data message may be this much longer than its format (alignment a future logger might add)
 // before its size field is taken for corrupt.
 constexpr size_t kDataSlackBytes = 8;
@@ -112,10 +120,10 @@ bool parse_typed_name(const std::string& s, UlogField* f) {
   return split_array(s.substr(0, sp), &f->type, &f->array_len);
 }
 
-// "name:type field;type field;..."
+// "name:type field;type field;..." false if malformed or a name is longer than kMaxNameBytes.
 bool parse_format(const std::string& text, UlogFormat* out) {
   const size_t colon = text.find(':');
-  if (colon == std::string::npos || colon == 0) return false;
+  if (colon == std::string::npos || colon == 0 || colon > kMaxNameBytes) return false;
   out->name = text.substr(0, colon);
   size_t start = colon + 1;
   while (start < text.size()) {
@@ -124,6 +132,7 @@ bool parse_format(const std::string& text, UlogFormat* out) {
     if (semi > start) {
       UlogField f;
       if (!parse_typed_name(text.substr(start, semi - start), &f)) return false;
+      if (f.name.size() > kMaxNameBytes || f.type.size() > kMaxNameBytes) return false;
       out->fields.push_back(f);
     }
     start = semi + 1;
@@ -146,10 +155,11 @@ struct Layout {
 
 class Flattener {
  public:
-  // `budget`: fields the file may still expand (kMaxExpandedFieldsPerFile), shared by its topics.
+  // What the file may still spend, shared by its topics: `budget` fields to expand
+  // (kMaxExpandedFieldsPerFile), `name_budget` bytes of column names (kMaxColumnNameBytesPerFile).
   Flattener(const std::map<std::string, UlogFormat>& formats, Layout* layout, std::vector<std::string>* names,
-            size_t* budget)
-      : formats_(formats), layout_(layout), names_(names), budget_(budget) {}
+            size_t* budget, size_t* name_budget)
+      : formats_(formats), layout_(layout), names_(names), budget_(budget), name_budget_(name_budget) {}
 
   void add_format(const UlogFormat& f, const std::string& prefix, int depth) {
     if (depth > kMaxNesting) {
@@ -195,8 +205,13 @@ class Flattener {
         if (prefix.empty() && field.name == "timestamp" && b == Basic::kUint64) {
           layout_->timestamp_leaf = static_cast<int>(layout_->leaves.size());
         }
+        if (name.size() > *name_budget_) {
+          layout_->ok = false;
+          return;
+        }
+        *name_budget_ -= name.size();
         layout_->leaves.push_back({static_cast<uint32_t>(layout_->size), b});
-        names_->push_back(name);
+        names_->push_back(std::move(name));
         layout_->size += bsize;
       } else {
         // A nested format of no bytes is no uORB struct; an array of it, nested in another, would
@@ -213,6 +228,7 @@ class Flattener {
   Layout* layout_;
   std::vector<std::string>* names_;
   size_t* budget_;
+  size_t* name_budget_;
 };
 
 class Parser {
@@ -481,7 +497,7 @@ class Parser {
     if (it == f_.formats.end()) {
       layout.ok = false;
     } else {
-      Flattener(f_.formats, &layout, &t.columns, &expand_budget_).add_format(it->second, "", 0);
+      Flattener(f_.formats, &layout, &t.columns, &expand_budget_, &name_budget_).add_format(it->second, "", 0);
     }
     if (total_leaves_ + layout.leaves.size() > kMaxLeavesPerFile) layout.ok = false;
     if (layout.ok) total_leaves_ += layout.leaves.size();
@@ -573,6 +589,7 @@ class Parser {
   size_t data_appended_at_ = SIZE_MAX;
   size_t total_leaves_ = 0;
   size_t expand_budget_ = kMaxExpandedFieldsPerFile;
+  size_t name_budget_ = kMaxColumnNameBytesPerFile;
 };
 
 }  // namespace

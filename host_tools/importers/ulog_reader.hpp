@@ -22,7 +22,11 @@
 //     whose size fits its format and which a valid message header follows (`resyncs_by_scan`);
 //     resyncs are counted with their offsets; with neither the rest of the file is unread;
 //   - a letter type this reader does not know: skipped by its size, counted per type;
-//   - data of a msg_id never added: counted and skipped.
+//   - data of a msg_id never added: counted and skipped;
+//   - a format with a name (topic, field or type) longer than 255 bytes: no PX4 format (its names
+//     are identifiers of tens of bytes; 255 is the longest "type name" key an I message can carry),
+//     counted in bad_formats, its topics not decoded. The column names a file builds total at most
+//     32 MB (a real log needs some MB), later topics past that are counted in bad_formats too.
 // Not a ULog at all (short, wrong magic, unknown incompatible flag bits): UlogError with the file
 // offset and what was expected there.
 #pragma once

@@ -8,6 +8,7 @@
 //   - hostile formats (empty nested structs, huge padding in many topics) cost bounded work.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -325,6 +326,60 @@ TEST(UlogReader, TheFieldsAFileExpandsAreBounded) {
   EXPECT_GT(f.stats.bad_formats, 0u);
   EXPECT_LT(f.stats.bad_formats, 40u);
   EXPECT_TRUE(f.topics.back().columns.empty());
+}
+
+// A 64 KB file once built 3 GB of column names: 4000 leaves of a 60000-byte field name, expanded
+// again for each of 16 instances. A name longer than 255 bytes makes the format unreadable; one of
+// 255 bytes still reads.
+TEST(UlogReader, AFormatWithANameLongerThan255BytesIsUnreadable) {
+  UlogWriter w;
+  w.flag_bits();
+  w.format("mid:uint8_t x");
+  w.format("wide:uint64_t timestamp;mid[4000] " + std::string(60000, 'n'));
+  w.format("longtype:uint64_t timestamp;" + std::string(256, 't') + " x");
+  w.format(std::string(256, 'T') + ":uint64_t timestamp");
+  w.format("edge:uint64_t timestamp;uint8_t " + std::string(255, 'e'));
+  for (int m = 0; m < 16; ++m) w.add_logged(static_cast<uint8_t>(m), static_cast<uint16_t>(m), "wide");
+  w.add_logged(0, 20, "longtype");
+  w.add_logged(0, 21, "edge");
+  w.data(0, UlogPayload().u64(1000).zeros(4000));
+  w.data(21, UlogPayload().u64(1000).u8(7));
+  const UlogFile f = parse_ulog(w.bytes, "names.ulg");
+  EXPECT_EQ(f.formats.count("wide"), 0u);
+  EXPECT_EQ(f.formats.count("longtype"), 0u);
+  EXPECT_EQ(f.formats.size(), 2u);  // mid, edge
+  for (const UlogTopic& t : f.topics) {
+    if (t.name != "edge") EXPECT_TRUE(t.columns.empty()) << t.name << " " << int(t.multi_id);
+  }
+  EXPECT_GE(f.stats.bad_formats, 3u);
+  ASSERT_NE(f.topic("edge"), nullptr);
+  EXPECT_EQ(value(*f.topic("edge"), 0, std::string(255, 'e')), 7.0);
+}
+
+// Names of 255 bytes are allowed, so the leaf caps alone would still let a file build 2^20 such
+// names (16 nested: 4 KB each). The column names of a file are bounded in all (32 MiB): here each
+// instance of "wide" is ~1 MB of names and 64 are logged; the first read, the ones past the budget
+// are counted bad and get no columns.
+TEST(UlogReader, TheColumnNameBytesOfAFileAreBounded) {
+  UlogWriter w;
+  w.flag_bits();
+  w.format("mid:uint8_t x");
+  w.format("wide:uint64_t timestamp;mid[4000] " + std::string(250, 'n'));
+  for (int m = 0; m < 64; ++m) w.add_logged(static_cast<uint8_t>(m), static_cast<uint16_t>(m), "wide");
+  const UlogFile f = parse_ulog(w.bytes, "budget.ulg");
+  ASSERT_EQ(f.topics.size(), 64u);
+  size_t name_bytes = 0, max_topic_bytes = 0;
+  for (const UlogTopic& t : f.topics) {
+    size_t topic_bytes = 0;
+    for (const std::string& c : t.columns) topic_bytes += c.size();
+    name_bytes += topic_bytes;
+    max_topic_bytes = std::max(max_topic_bytes, topic_bytes);
+  }
+  EXPECT_EQ(f.topics.front().columns.size(), 4001u);
+  EXPECT_GT(max_topic_bytes, 1000000u);
+  EXPECT_LE(name_bytes, size_t{32} << 20);
+  EXPECT_TRUE(f.topics.back().columns.empty());
+  EXPECT_GT(f.stats.bad_formats, 0u);
 }
 
 }  // namespace
