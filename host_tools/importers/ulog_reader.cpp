@@ -538,6 +538,13 @@ class Parser {
       if (ts.offset + 8 <= body_n) last_t_us_ = load_le<uint64_t>(body + ts.offset);
     }
     if (!layout.ok || !t.decoded) return true;
+    // Shorter than the format by more than its trailing padding: a damaged message. Decoded, it
+    // would store a double per leaf it lacks (a 5-byte message, 4096 NaNs). Dropped, every sample
+    // kept has at most one double per byte its message took in the file (a leaf is >= 1 byte).
+    if (body_n + kDataSlackBytes < layout.size) {
+      ++f_.stats.data_truncated;
+      return true;
+    }
     if (body_n < layout.size) ++f_.stats.data_short;
     if (body_n > layout.size) ++f_.stats.data_long;
     t.samples.push_back(decode_sample(layout, body, body_n));

@@ -10,8 +10,10 @@
 //
 // Columns: a topic's format is flattened into leaves named as pyulog does: "x", "q[0]",
 // "a.b", "a[1].b[2]"; every leaf is a double (bool/char as 0/1 or the byte value). `_padding`
-// fields are skipped. A data message shorter than its format (PX4 drops trailing padding; a torn
-// message) leaves the missing leaves NaN.
+// fields are skipped. A data message shorter than its format by at most 8 bytes (PX4 leaves out the
+// trailing padding) leaves the missing leaves NaN; one shorter still is damage (PX4 writes every
+// data message at its format's size): counted in data_truncated and not decoded, so the samples
+// stored never hold more doubles than the file has bytes.
 //
 // Robustness (a log from a crashed vehicle is the normal case here):
 //   - a last message cut off by the end of the file: dropped, `truncated_at` set;
@@ -94,7 +96,8 @@ struct UlogStats {
   std::map<char, uint64_t> messages;   // per known type
   std::map<int, uint64_t> unknown_types;  // letter types this reader does not know
   uint64_t data_unknown_msg_id = 0;
-  uint64_t data_short = 0;  // shorter than the format (leaves NaN)
+  uint64_t data_short = 0;  // shorter than the format by <= 8 bytes (missing leaves NaN)
+  uint64_t data_truncated = 0;  // shorter than the format by more: damaged, not decoded
   uint64_t data_long = 0;   // longer than the format by <= 8 bytes (extra bytes ignored)
   uint64_t bad_formats = 0;  // F messages that do not parse
   std::vector<uint64_t> resync_offsets;  // where a corrupt message was found

@@ -336,6 +336,18 @@ TEST(Px4Import, AnImuGapGetsNoTicksAndAWarning) {
   EXPECT_TRUE(has_warning(f, "sensor_combined gap of 9.90"));
 }
 
+// A sensor_combined message of its timestamp only is damage (PX4 writes the whole struct): it adds
+// no tick (decoded, it was an IMU sample of NaN readings 0.9 s later) and is named in the warnings.
+TEST(Px4Import, ATruncatedImuMessageIsSkippedAndWarned) {
+  UlogWriter w = imu_log();
+  add_imu_samples(&w, 400, 40);
+  w.data(0, UlogPayload().u64(2000000));
+  const ImportedFlight f = import_px4(parse_ulog(w.bytes, "short.ulg"), {});
+  EXPECT_EQ(f.ticks.size(), 40u);
+  EXPECT_EQ(f.ticks.back().frame.t_us, 1097500u);
+  EXPECT_TRUE(has_warning(f, "1 data messages shorter than their format (damaged) skipped"));
+}
+
 // nav_cmd and arming_state are integers in PX4's formats; a hostile file may declare them float
 // and log NaN or 1e30 (NaN also when the column is missing: the minimised fuzz input had nav_cmd
 // renamed), whose cast to an integer was undefined (found by ulog_fuzz, UBSan). Such an

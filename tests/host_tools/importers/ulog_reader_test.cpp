@@ -349,7 +349,7 @@ TEST(UlogReader, AFormatWithANameLongerThan255BytesIsUnreadable) {
   EXPECT_EQ(f.formats.count("longtype"), 0u);
   EXPECT_EQ(f.formats.size(), 2u);  // mid, edge
   for (const UlogTopic& t : f.topics) {
-    if (t.name != "edge") EXPECT_TRUE(t.columns.empty()) << t.name << " " << int(t.multi_id);
+    EXPECT_EQ(t.columns.empty(), t.name != "edge") << t.name << " " << int(t.multi_id);
   }
   EXPECT_GE(f.stats.bad_formats, 3u);
   ASSERT_NE(f.topic("edge"), nullptr);
@@ -380,6 +380,37 @@ TEST(UlogReader, TheColumnNameBytesOfAFileAreBounded) {
   EXPECT_LE(name_bytes, size_t{32} << 20);
   EXPECT_TRUE(f.topics.back().columns.empty());
   EXPECT_GT(f.stats.bad_formats, 0u);
+}
+
+// A 5-byte data message of a 4001-leaf topic was stored as 4001 doubles (2400x the file's bytes: a
+// 260 KB file took 635 MB). PX4 writes every data message at its format's size less the trailing
+// padding: one shorter than that is damage and is counted, not decoded; within the padding's
+// slack it still decodes, the missing leaves NaN.
+TEST(UlogReader, ADataMessageTruncatedBelowItsFormatIsCountedNotStored) {
+  UlogWriter w;
+  w.flag_bits();
+  w.format("sensor_combined:uint64_t timestamp;float[4000] gyro_rad");
+  w.add_logged(0, 0, "sensor_combined");
+  UlogPayload full;
+  full.u64(1000);
+  for (int i = 0; i < 4000; ++i) full.f32(static_cast<float>(i));
+  w.data(0, full);
+  for (uint64_t i = 0; i < 100; ++i) w.data(0, UlogPayload().u64(2000 + i));
+  UlogPayload slack = full;
+  slack.bytes.resize(slack.bytes.size() - 4);  // the last float missing: within the 8-byte slack
+  w.data(0, slack);
+  const UlogFile f = parse_ulog(w.bytes, "short.ulg");
+  const UlogTopic* t = f.topic("sensor_combined");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->messages, 102u);
+  ASSERT_EQ(t->samples.size(), 2u);
+  EXPECT_EQ(f.stats.data_truncated, 100u);
+  EXPECT_EQ(f.stats.data_short, 1u);
+  EXPECT_EQ(value(*t, 1, "gyro_rad[3998]"), 3998.0);
+  EXPECT_TRUE(std::isnan(value(*t, 1, "gyro_rad[3999]")));
+  size_t doubles = 0;
+  for (const UlogSample& s : t->samples) doubles += s.values.size();
+  EXPECT_LE(doubles, w.bytes.size());
 }
 
 }  // namespace
