@@ -94,7 +94,7 @@ void AdaptiveLogger::note_fresh(const SensorFrame& raw) noexcept {
   fresh_since_raw_.range = fresh_since_raw_.range || raw.range.fresh;
 }
 
-void AdaptiveLogger::log_disturbance(uint64_t t_us, const DisturbanceEstimate& d, float alpha) noexcept {
+bool AdaptiveLogger::log_disturbance(uint64_t t_us, const DisturbanceEstimate& d, float alpha) noexcept {
   pb::DisturbanceRecord r{};
   r.t_us = t_us;
   for (int i = 0; i < 3; ++i) {
@@ -109,7 +109,7 @@ void AdaptiveLogger::log_disturbance(uint64_t t_us, const DisturbanceEstimate& d
       r.pred_err[i] = d.pred_err[i];
     }
   }
-  encode_and_push(Lane::kBulk, pb::RecordKind::kDisturbance, t_us, r);
+  return encode_and_push(Lane::kBulk, pb::RecordKind::kDisturbance, t_us, r);
 }
 
 void AdaptiveLogger::log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noexcept {
@@ -177,16 +177,21 @@ void AdaptiveLogger::tick(uint64_t t_us, const SensorFrame& raw, const VehicleSt
         pred_finite = pred_finite && is_finite(e);
       }
       if (phase_.step(alpha) && finite_d && (pred_finite || !cfg_.log_pred_err)) {
-        log_disturbance(t_us, d, alpha);
-        observer_.hold(d);  // what the replayer holds from now on (step_deviation.hpp)
+        // Only a record that reached the ring is what the replayer holds from now on
+        // (step_deviation.hpp); a refused one leaves the held d^ and the mean running, so alpha
+        // keeps asking for a sample while the writer is stalled.
+        if (log_disturbance(t_us, d, alpha)) {
+          observer_.hold(d);
+        }
         if (cfg_.log_raw_sensors && !cfg_.raw_sensors_with_state && raw_ok) {
           log_raw_sensors(t_us, raw);
         }
       }
     }
     if (state_due) {
-      encode_and_push(Lane::kState, pb::RecordKind::kState, t_us, make_state_record(t_us, s));
-      observer_.anchor();  // the replayer synchronises to this record (step_deviation.hpp)
+      if (encode_and_push(Lane::kState, pb::RecordKind::kState, t_us, make_state_record(t_us, s))) {
+        observer_.anchor();  // the replayer synchronises to this record (step_deviation.hpp)
+      }
       if (cfg_.log_raw_sensors && cfg_.raw_sensors_with_state && raw_ok) {
         log_raw_sensors(t_us, raw);
       }

@@ -11,9 +11,10 @@
 //      record (our reading of Eq. 4-5: core/logger/step_deviation.hpp ShadowPrediction — the
 //      same code sysid profiles E_max with);
 //   3. alpha(t) by Eq. 5 with the model's E_max; PhaseAccumulator: due when sum(alpha) crosses 1;
-//   4. when due: a Disturbance record into the bulk lane; the observer then holds that d^;
+//   4. when due: a Disturbance record into the bulk lane; if the ring took it, the observer
+//      then holds that d^ (a refused record is not what the replayer holds);
 //   5. a State record at the base rate (default 2 Hz, exact integer schedule, first tick
-//      included) into the state lane;
+//      included) into the state lane; if the ring took it, the shadow re-anchors there;
 //   4/5. a RawSensors record (the IMU as its mean over the ticks since the last logged RawSensors
 //      record — core/logger/imu_interval_mean.hpp — and each slow sensor that has a new reading
 //      since then) into the bulk lane with every Disturbance record, or with every State
@@ -132,7 +133,7 @@ class AdaptiveLogger final : public EventSink {
   bool push(Lane lane, pb::RecordKind kind, uint64_t t_us, const uint8_t* bytes, uint32_t size) noexcept;
   template <class Record>
   bool encode_and_push(Lane lane, pb::RecordKind kind, uint64_t t_us, const Record& r) noexcept;
-  void log_disturbance(uint64_t t_us, const DisturbanceEstimate& d, float alpha) noexcept;
+  bool log_disturbance(uint64_t t_us, const DisturbanceEstimate& d, float alpha) noexcept;
   void log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noexcept;
   void note_fresh(const SensorFrame& raw) noexcept;
   static void bump(std::atomic<uint32_t>& c) noexcept {

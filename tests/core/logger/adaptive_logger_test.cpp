@@ -218,6 +218,40 @@ TEST(AdaptiveLogger, RawSensorsFollowTheConfiguredRecord) {
   }
 }
 
+TEST(AdaptiveLogger, ARefusedDisturbanceSampleIsNotHeld) {
+  // The replayer holds only what reached the log. While the writer is stalled (the bulk lane
+  // full) a due sample is refused; the observer must keep holding the last LOGGED d^ (here none),
+  // so the unexplained force keeps alpha high and the next free slot takes a sample at once.
+  // Holding the refused d^ would make alpha ~0 (prediction "exact") and the force would reach
+  // the log only by chance, if ever: the rate would drop exactly while data is being lost.
+  LoggerRing ring;
+  LoggerModel m = rvp::test::synthetic_quad_model();
+  for (float& e : m.e_max) e = 1e-2f;  // as SteadyDisturbanceIsLoggedOnceThenHeld
+  AdaptiveLoggerConfig cfg;
+  AdaptiveLogger logger(ring, m, cfg);
+  ModelTrajectory v(m, 400);
+  v.set_disturbance(1.5f, -0.7f, 0.4f, 0.3f, 0.0f, -0.2f);
+  const uint8_t filler[4] = {0, 0, 0, 0};
+  for (uint32_t i = 0; i < LoggerRing::kBulkCapacity; ++i) {
+    ASSERT_TRUE(ring.try_push(Lane::kBulk, kRaw, 0, filler, sizeof filler));
+  }
+  for (uint32_t t = 0; t < 200; ++t) {  // stalled: nothing drained
+    logger.tick(v.t_us(), frame_at(v.t_us()), v.state(), v.command());
+    v.advance();
+  }
+  const uint32_t refused = logger.diagnostics().refused[kDist];
+  EXPECT_GE(refused, 50u) << "alpha fell after the first refused sample";
+  std::vector<Popped> out;
+  drain(ring, &out);
+  out.clear();
+  for (uint32_t t = 0; t < 4; ++t) {
+    logger.tick(v.t_us(), frame_at(v.t_us()), v.state(), v.command());
+    drain(ring, &out);
+    v.advance();
+  }
+  EXPECT_GE(count(out, kDist), 1u) << "no sample right after the stall";
+}
+
 TEST(AdaptiveLogger, EveryEventReachesTheLogWhileTheLowerLanesAreSaturated) {
   LoggerRing ring;
   const LoggerModel m = rvp::test::synthetic_quad_model();
