@@ -411,6 +411,9 @@ void warn_reader_findings(const UlogFile& log, ImportedFlight* f) {
   }
   if (st.data_unknown_msg_id > 0)
     f->warnings.push_back(std::to_string(st.data_unknown_msg_id) + " data messages of a topic never added skipped");
+  if (st.adds_without_format > 0)
+    f->warnings.push_back(std::to_string(st.adds_without_format) +
+                          " add-logged messages name a topic without a format: not decoded");
   if (st.data_truncated > 0)
     f->warnings.push_back(std::to_string(st.data_truncated) +
                           " data messages shorter than their format (damaged) skipped");

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <utility>
 
 namespace rvp::importers {
 namespace {
@@ -428,8 +429,12 @@ class Parser {
     size_t vn = 0;
     if (!split_kv(p, n, &key, &v, &vn)) return false;
     std::string& slot = f_.info[key.name];
-    const std::string text = value_text(key, v, vn);
-    slot = continued ? slot + text : text;
+    // Appended in place: rebuilding the value for each continuation was quadratic in its length.
+    if (continued) {
+      slot += value_text(key, v, vn);
+    } else {
+      slot = value_text(key, v, vn);
+    }
     return true;
   }
 
@@ -478,12 +483,17 @@ class Parser {
     const uint8_t multi_id = p[0];
     const uint16_t msg_id = load_le<uint16_t>(p + 1);
     const std::string name(reinterpret_cast<const char*>(p + 3), n - 3);
-    size_t index = 0;
-    while (index < f_.topics.size() && (f_.topics[index].name != name || f_.topics[index].multi_id != multi_id)) {
-      ++index;
+    // PX4 defines every format before the data section: a topic without one cannot be decoded,
+    // and keeping it would let a file of such names make a topic each. Its msg_id now means
+    // nothing known, so its data count as data of a msg_id never added.
+    if (f_.formats.count(name) == 0) {
+      ++f_.stats.adds_without_format;
+      subscriptions_.erase(msg_id);
+      return true;
     }
-    if (index == f_.topics.size()) add_topic(name, multi_id);
-    subscriptions_[msg_id] = index;
+    const auto [it, added] = topic_index_.try_emplace({name, multi_id}, f_.topics.size());
+    if (added) add_topic(name, multi_id);
+    subscriptions_[msg_id] = it->second;
     return true;
   }
 
@@ -591,6 +601,7 @@ class Parser {
   std::vector<size_t> syncs_;
   std::vector<Layout> layouts_;  // parallel to f_.topics
   std::map<uint16_t, size_t> subscriptions_;  // msg_id -> topic index
+  std::map<std::pair<std::string, uint8_t>, size_t> topic_index_;  // (name, multi_id) -> topic index
   bool in_data_ = false;
   uint64_t last_t_us_ = 0;
   size_t data_appended_at_ = SIZE_MAX;

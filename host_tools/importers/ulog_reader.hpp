@@ -25,6 +25,8 @@
 //     resyncs are counted with their offsets; with neither the rest of the file is unread;
 //   - a letter type this reader does not know: skipped by its size, counted per type;
 //   - data of a msg_id never added: counted and skipped;
+//   - an add-logged message (A) naming no format defined before it: counted (adds_without_format),
+//     no topic; its msg_id is unsubscribed (PX4 defines every format before the data section);
 //   - a format with a name (topic, field or type) longer than 255 bytes: no PX4 format (its names
 //     are identifiers of tens of bytes; 255 is the longest "type name" key an I message can carry),
 //     counted in bad_formats, its topics not decoded. The column names a file builds total at most
@@ -96,6 +98,7 @@ struct UlogStats {
   std::map<char, uint64_t> messages;   // per known type
   std::map<int, uint64_t> unknown_types;  // letter types this reader does not know
   uint64_t data_unknown_msg_id = 0;
+  uint64_t adds_without_format = 0;  // A messages of a topic no F defined (no topic made)
   uint64_t data_short = 0;  // shorter than the format by <= 8 bytes (missing leaves NaN)
   uint64_t data_truncated = 0;  // shorter than the format by more: damaged, not decoded
   uint64_t data_long = 0;   // longer than the format by <= 8 bytes (extra bytes ignored)

@@ -413,5 +413,23 @@ TEST(UlogReader, ADataMessageTruncatedBelowItsFormatIsCountedNotStored) {
   EXPECT_LE(doubles, w.bytes.size());
 }
 
+// 100k add-logged messages of distinct names without formats made 100k topics, each found by a
+// scan of all before it (14.6 s for 1.4 MB). They make none now (a topic is looked up by name and
+// instance in an index), and a msg_id such a message reuses no longer decodes as its old topic.
+TEST(UlogReader, AddLoggedMessagesWithoutAFormatMakeNoTopic) {
+  UlogWriter w = pos_log(1);
+  for (int i = 0; i < 20000; ++i) w.add_logged(0, static_cast<uint16_t>(10 + i % 500), "t" + std::to_string(i));
+  w.add_logged(0, 3, "nothing");                  // msg_id 3 was pos'
+  w.data(3, UlogPayload().u64(5000).f32(9.0f));   // no longer pos
+  w.add_logged(1, 4, "pos");
+  w.data(4, UlogPayload().u64(6000).f32(4.0f));
+  const UlogFile f = parse_ulog(w.bytes, "adds.ulg");
+  ASSERT_EQ(f.topics.size(), 2u);
+  EXPECT_EQ(f.stats.adds_without_format, 20001u);
+  EXPECT_EQ(f.topic("pos", 0)->samples.size(), 1u);
+  EXPECT_EQ(f.stats.data_unknown_msg_id, 1u);
+  EXPECT_EQ(value(*f.topic("pos", 1), 0, "x"), 4.0);
+}
+
 }  // namespace
 }  // namespace rvp::importers
