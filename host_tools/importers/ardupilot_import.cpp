@@ -163,14 +163,8 @@ void keep_streams_monotonic(ArdupilotStreams& s, std::vector<std::string>& w) {
 
 // The ticks cover the IMU's span less its gaps (tick_grid.hpp): that is what must fit.
 void check_span(const ArdupilotStreams& s, const std::string& name, double max_s) {
-  const double covered_s =
-      static_cast<double>(covered_us(s.imu.size(), [&](size_t i) { return s.imu[i].t_us; }, kMaxImuGapUs)) * 1e-6;
-  if (covered_s > max_s) {
-    throw std::runtime_error(name + ": the IMU samples cover " + std::to_string(covered_s) + " s (TimeUS " +
-                             std::to_string(s.imu.front().t_us) + " to " + std::to_string(s.imu.back().t_us) +
-                             ", gaps over " + std::to_string(kMaxImuGapUs / 1000) + " ms left out), more than the " +
-                             std::to_string(max_s) + " s a flight is expected to last");
-  }
+  const std::string why = span_too_long(s.imu.size(), [&](size_t i) { return s.imu[i].t_us; }, max_s, "IMU", "TimeUS");
+  if (!why.empty()) throw std::runtime_error(name + ": " + why);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include "host_tools/importers/ardupilot_streams.hpp"
 #include "host_tools/importers/dataflash_reader.hpp"
 #include "host_tools/importers/imported_flight.hpp"
+#include "host_tools/importers/tick_grid.hpp"
 
 namespace rvp::importers {
 
@@ -37,7 +38,7 @@ struct ArdupilotImportOptions {
   bool rover = false;  // import as a rover whatever the firmware string says
   // Longest IMU span imported (a tick is ~200 bytes: 6 h of a quad is ~1.7 GB); a longer one is an
   // error, usually a damaged TimeUS.
-  double max_duration_s = 6 * 3600.0;
+  double max_duration_s = kMaxImportedFlightS;
 };
 
 struct ArdupilotImport {

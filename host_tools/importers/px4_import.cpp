@@ -449,6 +449,10 @@ ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
   if (!s.imu.present()) {
     throw UlogError(log.path + ": no sensor_combined samples (expected the IMU topic every PX4 flight log has)");
   }
+  const std::string too_long =
+      span_too_long(s.imu.size(), [&](size_t i) { return s.imu.t_us(i); }, opt.max_duration_s, "sensor_combined",
+                    "timestamp");
+  if (!too_long.empty()) throw UlogError(log.path + ": " + too_long);
   const GeoOrigin origin = find_origin(s);
   const uint64_t dt_us = static_cast<uint64_t>(1e6 / f.loop_rate_hz + 0.5);
   TickBuilder builder(log, s, origin, opt.vehicle);

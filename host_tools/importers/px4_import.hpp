@@ -18,18 +18,23 @@
 // The local NED origin: vehicle_local_position's reference (ref_lat/ref_lon/ref_alt, when
 // xy_global) so GPS and estimate share one frame, else the first 3-D GPS fix.
 // Every topic not in this list is named in warnings with its message count.
-// Host only. Throws UlogError if the log has no sensor_combined.
+// Host only. Throws UlogError if the log has no sensor_combined or its samples cover more than
+// max_duration_s.
 #pragma once
 #include <set>
 #include <string>
 
 #include "host_tools/importers/imported_flight.hpp"
+#include "host_tools/importers/tick_grid.hpp"
 #include "host_tools/importers/ulog_reader.hpp"
 
 namespace rvp::importers {
 
 struct Px4ImportOptions {
   ImportedVehicle vehicle = ImportedVehicle::kQuad;
+  // Longest time the sensor_combined samples may cover (tick_grid.hpp covered_us: gaps cost no
+  // ticks); a longer log is an error, usually damaged timestamps (6 h of a quad is ~1.7 GB of ticks).
+  double max_duration_s = kMaxImportedFlightS;
 };
 
 // The topics import_px4 reads (UlogReadOptions::topics: others are only counted).

@@ -7,11 +7,15 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace rvp::importers {
 
 inline constexpr uint64_t kMaxImuGapUs = 500000;
+// The longest IMU time an import lays ticks over (a tick is ~200 bytes: 6 h of a quad is 8.6
+// million ticks, ~1.7 GB). No flight lasts that long; a longer span is damaged timestamps.
+inline constexpr double kMaxImportedFlightS = 6 * 3600.0;
 
 struct TickGridGap {
   uint64_t after_us = 0;   // the last tick before the gap
@@ -48,6 +52,18 @@ uint64_t covered_us(size_t n, TimeAt t_at, uint64_t max_gap_us) {
     if (d <= max_gap_us) sum += d;
   }
   return sum;
+}
+
+// Why n IMU samples are too long a flight to import, "" if they are not: the time the grid covers
+// (covered_us, what the ticks cost) above max_s. `imu` and `time` name the samples and their time
+// field in the text, e.g. "the IMU samples cover 21600.5 s (TimeUS 1000 to ...".
+template <typename TimeAt>
+std::string span_too_long(size_t n, TimeAt t_at, double max_s, const std::string& imu, const std::string& time) {
+  const double covered_s = static_cast<double>(covered_us(n, t_at, kMaxImuGapUs)) * 1e-6;
+  if (n == 0 || covered_s <= max_s) return "";
+  return "the " + imu + " samples cover " + std::to_string(covered_s) + " s (" + time + " " + std::to_string(t_at(0)) +
+         " to " + std::to_string(t_at(n - 1)) + ", gaps over " + std::to_string(kMaxImuGapUs / 1000) +
+         " ms left out), more than the " + std::to_string(max_s) + " s a flight is expected to last";
 }
 
 }  // namespace rvp::importers

@@ -23,7 +23,8 @@ namespace imp = rvp::importers;
 void import_as(const imp::UlogFile& log, imp::ImportedVehicle v) {
   imp::ImportedFlight f;
   try {
-    f = imp::import_px4(log, imp::Px4ImportOptions{v});
+    // 5 s keeps damaged timestamps from asking for gigabytes of ticks (and runs fast), as dataflash_fuzz.
+    f = imp::import_px4(log, imp::Px4ImportOptions{v, 5.0});
   } catch (const imp::UlogError&) {
     return;
   }

@@ -348,6 +348,35 @@ TEST(Px4Import, ATruncatedImuMessageIsSkippedAndWarned) {
   EXPECT_TRUE(has_warning(f, "1 data messages shorter than their format (damaged) skipped"));
 }
 
+// IMU samples 0.49 s apart are no gap (> 0.5 s is), so 6 to 24 h of them asked for 8.6 to 34
+// million ticks (~11 GB). As the ArduPilot import does, the time the samples cover is limited (6 h
+// by default) and a longer log refused before any tick is built, naming the file and the span.
+TEST(Px4Import, ALogCoveringMoreThanTheDurationLimitIsRefused) {
+  auto slow_imu = [](double hours) {
+    UlogWriter w = imu_log();
+    w.add_logged(0, 0, "sensor_combined");
+    for (uint64_t t = 1000000; t < 1000000 + static_cast<uint64_t>(hours * 3600e6); t += 490000) {
+      w.data(0, UlogPayload().u64(t).f32(0).f32(0).f32(0).f32(0).f32(0).f32(-9.81f));
+    }
+    return w;
+  };
+  const UlogWriter seven_h = slow_imu(7.0);
+  try {
+    (void)import_px4(parse_ulog(seven_h.bytes, "long.ulg"), {});
+    FAIL() << "no error";
+  } catch (const UlogError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("long.ulg: the sensor_combined samples cover 25199."), std::string::npos) << m;
+    EXPECT_NE(m.find("more than the 21600.0"), std::string::npos) << m;
+  }
+  const UlogWriter four_s = slow_imu(4.0 / 3600);  // 9 samples covering 3.92 s
+  Px4ImportOptions opt;
+  opt.max_duration_s = 3.0;
+  EXPECT_THROW((void)import_px4(parse_ulog(four_s.bytes, "short.ulg"), opt), UlogError);
+  opt.max_duration_s = 4.0;
+  EXPECT_EQ(import_px4(parse_ulog(four_s.bytes, "short.ulg"), opt).ticks.size(), 1569u);  // 3.92 s / 2.5 ms + 1
+}
+
 // nav_cmd and arming_state are integers in PX4's formats; a hostile file may declare them float
 // and log NaN or 1e30 (NaN also when the column is missing: the minimised fuzz input had nav_cmd
 // renamed), whose cast to an integer was undefined (found by ulog_fuzz, UBSan). Such an
