@@ -89,6 +89,10 @@ struct SynthConfig {
   float earth_field_ned_ga[3] = {0.21f, 0.0f, 0.43f};  // local magnetic field (site constant)
 };
 
+// The longest span a replay runs (the importers' limit on covered IMU time, too): a longer one is
+// a log with a long hole in it, whose every tick would be replayed.
+inline constexpr uint64_t kMaxReplaySpanUs = 6ull * 3600ull * 1000000ull;
+
 struct ReplayInput {
   ReplayBoot boot;
   ReplayModel model;
@@ -99,7 +103,11 @@ struct ReplayInput {
   std::vector<RawSensorSample> raw_sensors;
   AccidentSpec accident;
   SynthConfig synth;
-  uint64_t t_end_us = 0;  // end of the log (last record); the replay runs [0, t_end_us]
+  // The log's first and last record: the replay runs [t_start_us, t_end_us]. Our vehicles log
+  // from boot (t_start_us 0); an imported log starts at its first IMU sample, which is often an
+  // hour or more after the autopilot booted.
+  uint64_t t_start_us = 0;
+  uint64_t t_end_us = 0;
 
   bool quad() const { return boot.vehicle == rvp::proto::VEHICLE_QUAD; }
 };

@@ -352,27 +352,29 @@ ReplayOutcome ReplayRun::run() {
   out_.policy = to_string(p_);
   out_.policy_hash = hash(p_);
   const uint64_t t_stop_us = in_.t_end_us + static_cast<uint64_t>(std::llround(o_.extra_s * 1e6));
-  const uint64_t n_ticks = t_stop_us * rate_hz_ / 1000000ULL + 1;
+  // Ticks on the loop grid from 0 (the vehicle's), starting at the log's first record.
+  const uint64_t tick0 = in_.t_start_us * rate_hz_ / 1000000ULL;
+  const uint64_t n_ticks = t_stop_us * rate_hz_ / 1000000ULL + 1 - tick0;
   out_.trace.reserve(static_cast<size_t>(n_ticks / std::max<uint32_t>(1, o_.trace_every) + 1));
   uint64_t digest = 0xcbf29ce484222325ULL;
   start();
   uint64_t tick = 0;
   for (; tick < n_ticks; ++tick) {
-    const uint64_t t_us = tick * 1000000ULL / rate_hz_;
+    const uint64_t t_us = (tick0 + tick) * 1000000ULL / rate_hz_;
     apply_events(t_us);
     sync_states(t_us);
-    const rvp::core::SensorFrame frame = sensors(tick, t_us);
+    const rvp::core::SensorFrame frame = sensors(tick0 + tick, t_us);
     const rvp::core::ActuatorCommand cmd = ap_->update(frame);
     if (variant_ != nullptr) variant_->after_tick(*ap_, dt_s_, t_us);
     ReplaySample s{t_us, vehicle_.state(), cmd, ap_->armed(), synced_now_};
     digest = fnv_words(digest, s.state);
     digest = fnv_words(digest, s.cmd);
     if (tick % std::max<uint32_t>(1, o_.trace_every) == 0) out_.trace.push_back(s);
-    const double t_next_s = static_cast<double>(tick + 1) / static_cast<double>(rate_hz_);
+    const double t_next_s = static_cast<double>(tick0 + tick + 1) / static_cast<double>(rate_hz_);
     // A disturbance record at t_d is the d^ of the step ending at t_d (core/logger
     // DisturbanceObserver: from s(t_d - dt), u(t_d - dt)), so the step [t, t + dt) holds the
     // latest record with t_d <= t + dt.
-    const uint64_t t_next_us = (tick + 1) * 1000000ULL / rate_hz_;
+    const uint64_t t_next_us = (tick0 + tick + 1) * 1000000ULL / rate_hz_;
     vehicle_.step(cmd, disturbance(t_next_us), dt_s_, t_next_s);
     if (check_accident(t_next_s) && o_.stop_at_accident) {
       ++tick;
@@ -407,6 +409,13 @@ ReplayOutcome ReplayRun::run() {
 ReplayOutcome replay(const ReplayInput& input, const ReplayPolicy& policy, const ReplayOptions& options) {
   if (input.boot.loop_rate_hz == 0) throw std::invalid_argument("replay input: loop rate 0");
   if (policy.sync_every < 1) throw std::invalid_argument("replay policy: sync_every must be >= 1");
+  const uint64_t extra_us = static_cast<uint64_t>(std::llround(std::max(0.0, options.extra_s) * 1e6));
+  if (input.t_end_us < input.t_start_us || input.t_end_us - input.t_start_us + extra_us > kMaxReplaySpanUs) {
+    throw std::invalid_argument("the log spans " + std::to_string((input.t_end_us - input.t_start_us) / 1000000ULL) +
+                                " s (t = " + std::to_string(input.t_start_us / 1000000ULL) + " to " +
+                                std::to_string(input.t_end_us / 1000000ULL) +
+                                " s): a replay runs at most 6 h; a longer span is a hole in the log (`rvplayer log stats`)");
+  }
   if (syncs_by_correction(policy)) {
     const std::vector<SyncCorrection> c =
         whatif_corrections(input, options.corrections != nullptr ? *options.corrections

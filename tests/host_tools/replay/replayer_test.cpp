@@ -196,6 +196,51 @@ TEST(Replayer, ReportsWhenASafetyCheckFirstActed) {
   EXPECT_TRUE(armed_before);
 }
 
+// Every record of `in` an hour later, as an imported log whose logging began long after boot.
+ReplayInput shifted(ReplayInput in, uint64_t by_us) {
+  for (ReplayEvent& e : in.events) e.t_us += by_us;
+  for (DisturbanceSample& d : in.disturbances) d.t_us += by_us;
+  for (StateSample& s : in.states) s.t_us += by_us;
+  for (RawSensorSample& r : in.raw_sensors) r.t_us += by_us;
+  in.t_start_us += by_us;
+  in.t_end_us += by_us;
+  return in;
+}
+
+TEST(Replayer, ALogThatStartsLongAfterBootReplaysOnlyItsOwnSpan) {
+  // Before, the replay ticked from t = 0: an hour of nothing (1.44M quad ticks) before the log.
+  const ReplayInput in = quad_mission_input(8.0);
+  const uint64_t hour_us = 3600ull * 1000000ull;
+  const ReplayOutcome a = replay(in, ReplayPolicy{});
+  const ReplayOutcome b = replay(shifted(in, hour_us), ReplayPolicy{});
+  EXPECT_EQ(b.ticks, a.ticks);
+  ASSERT_EQ(b.trace.size(), a.trace.size());
+  EXPECT_EQ(b.trace.front().t_us, hour_us);
+  double worst_m = 0.0;
+  for (size_t i = 0; i < a.trace.size(); ++i) {
+    ASSERT_EQ(b.trace[i].t_us, a.trace[i].t_us + hour_us);
+    for (int k = 0; k < 3; ++k) {
+      worst_m = std::max(worst_m, static_cast<double>(std::fabs(b.trace[i].state.pos_ned_m[k] - a.trace[i].state.pos_ned_m[k])));
+    }
+  }
+  EXPECT_LT(worst_m, 1e-3);  // the same flight, an hour later
+  EXPECT_GT(std::fabs(a.trace.back().state.pos_ned_m[0]), 1.0f);  // and it did fly
+}
+
+TEST(Replayer, ASpanLongerThanSixHoursIsRefused) {
+  // A hole in a log (two flights a day apart in one file) would be replayed tick by tick.
+  ReplayInput in = passive_rover_input(1.0);
+  in.t_end_us = 7ull * 3600ull * 1000000ull;
+  try {
+    (void)replay(in, ReplayPolicy{});
+    ADD_FAILURE() << "a 7 h span was replayed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 6 h"), std::string::npos) << e.what();
+  }
+  in.t_start_us = in.t_end_us - 3600ull * 1000000ull;  // the same end, an hour of log: fine
+  EXPECT_NO_THROW((void)replay(in, ReplayPolicy{}));
+}
+
 TEST(Replayer, RejectsBadInput) {
   ReplayInput in = passive_rover_input(1.0);
   ReplayPolicy p;
