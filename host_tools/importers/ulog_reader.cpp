@@ -35,10 +35,10 @@ constexpr size_t kMaxExpandedFieldsPerFile = 1u << 21;
 // bytes. The ULog spec states no limit, but it gives the key of an I/M/P message ("type name") a
 // one-byte length, so no name longer than 255 bytes fits there: a longer one is no PX4 format.
 constexpr size_t kMaxNameBytes = 255;
-// Bytes of column names a file may build, over all its topics (an instance counts anew). A real log
-// needs some MB (a few hundred topics of up to some hundred leaves of tens of bytes); the leaf caps
-// alone allow 2^20 leaves of names nested 16 deep, gigabytes from a 64 KB file.
-constexpr size_t kMaxColumnNameBytesPerFile = 32u << 20;
+// Bytes of column names a file may build, over all its topics (an instance counts anew). A real
+// log's total well under 1 MB (some hundred topic instances of tens of leaves of tens of bytes);
+// the leaf caps alone allow 2^20 leaves of names nested 16 deep, gigabytes from a 64 KB file.
+constexpr size_t kMaxColumnNameBytesPerFile = 8u << 20;
 // A data message may be this much longer than its format (alignment a future logger might add)
 // before its size field is taken for corrupt.
 constexpr size_t kDataSlackBytes = 8;

@@ -30,7 +30,7 @@
 //   - a format with a name (topic, field or type) longer than 255 bytes: no PX4 format (its names
 //     are identifiers of tens of bytes; 255 is the longest "type name" key an I message can carry),
 //     counted in bad_formats, its topics not decoded. The column names a file builds total at most
-//     32 MB (a real log needs some MB), later topics past that are counted in bad_formats too.
+//     8 MiB (a real log's, well under 1 MB), later topics past that are counted in bad_formats too.
 // Not a ULog at all (short, wrong magic, unknown incompatible flag bits): UlogError with the file
 // offset and what was expected there.
 #pragma once

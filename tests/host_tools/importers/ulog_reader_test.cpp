@@ -357,7 +357,7 @@ TEST(UlogReader, AFormatWithANameLongerThan255BytesIsUnreadable) {
 }
 
 // Names of 255 bytes are allowed, so the leaf caps alone would still let a file build 2^20 such
-// names (16 nested: 4 KB each). The column names of a file are bounded in all (32 MiB): here each
+// names (16 nested: 4 KB each). The column names of a file are bounded in all (8 MiB): here each
 // instance of "wide" is ~1 MB of names and 64 are logged; the first read, the ones past the budget
 // are counted bad and get no columns.
 TEST(UlogReader, TheColumnNameBytesOfAFileAreBounded) {
@@ -377,7 +377,7 @@ TEST(UlogReader, TheColumnNameBytesOfAFileAreBounded) {
   }
   EXPECT_EQ(f.topics.front().columns.size(), 4001u);
   EXPECT_GT(max_topic_bytes, 1000000u);
-  EXPECT_LE(name_bytes, size_t{32} << 20);
+  EXPECT_LE(name_bytes, size_t{8} << 20);
   EXPECT_TRUE(f.topics.back().columns.empty());
   EXPECT_GT(f.stats.bad_formats, 0u);
 }
