@@ -28,8 +28,9 @@ void offload_help(std::ostream& out) {
          "  pull   asks the vehicle on IF (node N, 0..15, default 0) for its log sectors and writes\n"
          "         them to FILE, the card's image, readable by `rvplayer log dump FILE`. Resumable: if\n"
          "         FILE holds sectors of an earlier, interrupted pull of the same vehicle, they are\n"
-         "         verified against the vehicle's card and the pull continues after them (--fresh\n"
-         "         starts over). Every sector is CRC-checked, and at the end the CRC-32 of the whole\n"
+         "         verified against the vehicle's card and the pull continues after them; if they are\n"
+         "         not a prefix of this card (another vehicle's or another log's image) the pull fails\n"
+         "         and FILE is left untouched (--fresh overwrites FILE and starts over). Every sector is CRC-checked, and at the end the CRC-32 of the whole\n"
          "         image must equal the vehicle's, computed from its card. --burst: sectors per request\n"
          "         (1..32, default 16). Progress on stderr unless --quiet.\n"
          "  serve  stands in for a vehicle: serves MEDIUM (an onboard.rvlog or card image) on IF as\n"
@@ -129,10 +130,11 @@ int pull(const Args& a) {
   if (!a.quiet) print_progress(client, elapsed, true);
   const auto& p = client.progress();
   if (client.phase() != rvp::offload::OffloadClient::Phase::kDone) {
-    std::cerr << "rvplayer offload pull: "
-              << (g_stop != 0 ? std::string("interrupted") : client.error()) << "\n"
-              << "  " << a.out << " keeps " << p.have_sectors << " verified sectors; run the same command again to"
-              << " resume\n";
+    std::cerr << "rvplayer offload pull: " << (g_stop != 0 ? std::string("interrupted") : client.error()) << "\n";
+    if (!p.prefix_rejected) {
+      std::cerr << "  " << a.out << " keeps " << p.have_sectors << " verified sectors; run the same command again to"
+                << " resume\n";
+    }
     return kExitFailure;
   }
   std::printf("pulled %u sectors (%.1f KiB) into %s in %.2f s%s; verified: CRC-32 equals the vehicle's medium;"

@@ -188,11 +188,10 @@ void OffloadClient::on_info(const so::Reply& r) {
     return;
   }
   progress_.total_sectors = r.sector_count;
-  uint32_t have = sink_->sectors();
+  const uint32_t have = sink_->sectors();
   if (have > r.sector_count) {  // more than the vehicle has: not a prefix of this medium
-    sink_->truncate(0);
-    progress_.prefix_rejected = true;
-    have = 0;
+    reject_prefix(have, "the vehicle's medium has only " + std::to_string(r.sector_count));
+    return;
   }
   progress_.have_sectors = have;
   crc_state_ = kCrc32Init;
@@ -225,12 +224,19 @@ void OffloadClient::on_digest(const so::Reply& r) {
     crc_state_ = local;
     progress_.resumed_from = have;
   } else {
-    sink_->truncate(0);
-    progress_.prefix_rejected = true;
-    progress_.have_sectors = 0;
-    crc_state_ = kCrc32Init;
+    reject_prefix(have, "their CRC-32 differs from the vehicle's first " + std::to_string(have));
+    return;
   }
   phase_ = progress_.have_sectors == progress_.total_sectors ? Phase::kVerifyAll : Phase::kRead;
+}
+
+void OffloadClient::reject_prefix(uint32_t have, const std::string& why) {
+  // The sectors already held are not an earlier pull of this medium: another vehicle's image,
+  // another card, a different log. In a forensics tool that file may be the only copy of some
+  // evidence, so it is left untouched; the user chooses another file or --fresh to overwrite.
+  progress_.prefix_rejected = true;
+  fail("the output already holds " + std::to_string(have) + " sectors that are not a prefix of this vehicle's medium (" +
+       why + "); it is left untouched: pull into another file, or start over with --fresh to overwrite it");
 }
 
 uint32_t OffloadClient::local_crc_state(uint32_t sectors) const {

@@ -2,8 +2,8 @@
 // [0, n) of a vehicle's log medium into a SectorSink, resumable and verified end to end:
 //
 //   INFO -> n. If the sink already holds k sectors (an interrupted run), DIGEST(k) must equal the
-//   CRC-32 of those k sectors, else the sink is emptied and the pull starts over (another card,
-//   or a damaged file). Then READ bursts from the first missing sector: a sector is kept only
+//   CRC-32 of those k sectors (and k <= n), else the pull fails and the sink is left untouched:
+//   it holds another card's or another log's image, which may be evidence too. Then READ bursts from the first missing sector: a sector is kept only
 //   when all 86 data frames arrived and their bytes match the trailer's CRC-32, and sectors are
 //   kept strictly in order. A lost frame shows as an incomplete sector at its trailer (or as the
 //   next sector's frames arriving first, or as silence): the client keeps the frames it has and
@@ -20,8 +20,8 @@
 //
 // Driven by poll(now_us) from one thread (time is the caller's, so tests run on simulated time).
 // Limits: retries of one request without progress are bounded (config); a vehicle ERROR reply, an
-// unknown protocol version or a final digest mismatch (the medium changed during the pull) fail
-// the pull with a message. Host only.
+// unknown protocol version, a sink that is not a prefix of the medium, or a final digest mismatch
+// (the medium changed during the pull) fail the pull with a message. Host only.
 #pragma once
 #include <array>
 #include <bitset>
@@ -49,7 +49,7 @@ struct OffloadProgress {
   uint32_t total_sectors = 0;     // from INFO (0 until known)
   uint32_t have_sectors = 0;      // in the sink, verified
   uint32_t resumed_from = 0;      // sectors kept from an earlier run (0: fresh start)
-  bool prefix_rejected = false;   // an earlier run's sectors did not match the vehicle's
+  bool prefix_rejected = false;   // the sink's sectors did not match the vehicle's: failed, sink untouched
   uint64_t frames_received = 0;
   uint64_t frames_ignored = 0;    // not ours, stale tags, malformed
   uint32_t sectors_failed = 0;    // sectors that arrived incomplete or with a wrong CRC
@@ -85,6 +85,7 @@ class OffloadClient {
   void on_reply(const storage::offload::Reply& r);
   void on_info(const storage::offload::Reply& r);
   void on_digest(const storage::offload::Reply& r);
+  void reject_prefix(uint32_t have, const std::string& why);
   void on_data(const storage::offload::DataFrame& d, uint64_t now_us);
   void sector_failed(uint64_t now_us, bool keep_frames);
   void keep_sector(const SectorBuffer& b);

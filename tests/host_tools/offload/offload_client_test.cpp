@@ -219,19 +219,51 @@ TEST_F(OffloadClientFile, AFileFromAnotherVehicleIsNotTakenAsAPrefix) {
   test::SimCanBus bus;
   Vehicle v(bus, 50, 6);
   auto& host = bus.add_port(3, 4096);
+  const std::vector<uint8_t> other = patterned_image(20, 99);
   {
-    const std::vector<uint8_t> other = patterned_image(20, 99);
     std::ofstream out(path_, std::ios::binary);
     out.write(reinterpret_cast<const char*>(other.data()), static_cast<std::streamsize>(other.size()));
   }
-  FileSectorSink sink(path_, /*resume=*/true);
-  OffloadClient c(&host, &sink, config());
   uint64_t now = 0;
+  {
+    // The file may be the only copy of that other flight: the pull fails and leaves it as it was.
+    FileSectorSink sink(path_, /*resume=*/true);
+    OffloadClient c(&host, &sink, config());
+    run(bus, v, c, 2000000, &now);
+    ASSERT_EQ(c.phase(), OffloadClient::Phase::kFailed);
+    EXPECT_TRUE(c.progress().prefix_rejected);
+    EXPECT_NE(c.error().find("not a prefix of this vehicle's medium"), std::string::npos) << c.error();
+    EXPECT_NE(c.error().find("--fresh"), std::string::npos) << c.error();
+  }
+  EXPECT_EQ(file_bytes(), other);
+  // Overwriting is the user's explicit choice (`--fresh` opens the sink empty).
+  FileSectorSink sink(path_, /*resume=*/false);
+  OffloadClient c(&host, &sink, config());
   run(bus, v, c, 2000000, &now);
   ASSERT_EQ(c.phase(), OffloadClient::Phase::kDone) << c.error();
-  EXPECT_TRUE(c.progress().prefix_rejected);
   EXPECT_EQ(c.progress().resumed_from, 0u);
   EXPECT_EQ(file_bytes(), v.image);
+}
+
+TEST_F(OffloadClientFile, AFileLongerThanTheVehiclesMediumIsLeftUntouched) {
+  test::SimCanBus bus;
+  Vehicle v(bus, 10, 6);
+  auto& host = bus.add_port(3, 4096);
+  const std::vector<uint8_t> longer = patterned_image(30, 6);  // 30 sectors, the vehicle has 10
+  {
+    std::ofstream out(path_, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(longer.data()), static_cast<std::streamsize>(longer.size()));
+  }
+  {
+    FileSectorSink sink(path_, /*resume=*/true);
+    OffloadClient c(&host, &sink, config());
+    uint64_t now = 0;
+    run(bus, v, c, 2000000, &now);
+    ASSERT_EQ(c.phase(), OffloadClient::Phase::kFailed);
+    EXPECT_TRUE(c.progress().prefix_rejected);
+    EXPECT_NE(c.error().find("has only 10"), std::string::npos) << c.error();
+  }
+  EXPECT_EQ(file_bytes(), longer);
 }
 
 TEST(OffloadClient, AMediumThatChangesDuringThePullFailsVerification) {
