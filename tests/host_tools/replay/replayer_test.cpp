@@ -234,7 +234,7 @@ TEST(Replayer, ASpanLongerThanSixHoursIsRefused) {
   try {
     (void)replay(in, ReplayPolicy{});
     ADD_FAILURE() << "a 7 h span was replayed";
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::runtime_error& e) {  // the log's fault, not a usage error (invalid_argument)
     EXPECT_NE(std::string(e.what()).find("at most 6 h"), std::string::npos) << e.what();
   }
   in.t_start_us = in.t_end_us - 3600ull * 1000000ull;  // the same end, an hour of log: fine
