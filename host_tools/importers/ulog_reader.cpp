@@ -550,7 +550,7 @@ class Parser {
     if (!layout.ok || !t.decoded) return true;
     // Shorter than the format by more than its trailing padding: a damaged message. Decoded, it
     // would store a double per leaf it lacks (a 5-byte message, 4096 NaNs). Dropped, every sample
-    // kept has at most one double per byte its message took in the file (a leaf is >= 1 byte).
+    // kept has at most one double per byte of its message's body, plus 8 (a leaf is >= 1 byte).
     if (body_n + kDataSlackBytes < layout.size) {
       ++f_.stats.data_truncated;
       return true;

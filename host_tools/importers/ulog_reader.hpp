@@ -12,8 +12,8 @@
 // "a.b", "a[1].b[2]"; every leaf is a double (bool/char as 0/1 or the byte value). `_padding`
 // fields are skipped. A data message shorter than its format by at most 8 bytes (PX4 leaves out the
 // trailing padding) leaves the missing leaves NaN; one shorter still is damage (PX4 writes every
-// data message at its format's size): counted in data_truncated and not decoded, so the samples
-// stored never hold more doubles than the file has bytes.
+// data message at its format's size): counted in data_truncated and not decoded, so a sample
+// stored holds at most one double per byte of its message's body, plus 8 (a leaf is >= 1 byte).
 //
 // Robustness (a log from a crashed vehicle is the normal case here):
 //   - a last message cut off by the end of the file: dropped, `truncated_at` set;
