@@ -411,7 +411,8 @@ ReplayOutcome replay(const ReplayInput& input, const ReplayPolicy& policy, const
   if (policy.sync_every < 1) throw std::invalid_argument("replay policy: sync_every must be >= 1");
   // The log's fault, not the caller's: runtime_error (policy mistakes are invalid_argument).
   const uint64_t extra_us = static_cast<uint64_t>(std::llround(std::max(0.0, options.extra_s) * 1e6));
-  if (input.t_end_us < input.t_start_us || input.t_end_us - input.t_start_us + extra_us > kMaxReplaySpanUs) {
+  if (input.t_end_us < input.t_start_us) throw std::invalid_argument("replay input: ends before it starts");
+  if (input.t_end_us - input.t_start_us + extra_us > kMaxReplaySpanUs) {
     throw std::runtime_error("the log spans " + std::to_string((input.t_end_us - input.t_start_us) / 1000000ULL) +
                                 " s (t = " + std::to_string(input.t_start_us / 1000000ULL) + " to " +
                                 std::to_string(input.t_end_us / 1000000ULL) +
