@@ -24,7 +24,8 @@ void log_help(std::ostream& out) {
          "image) through the store's crash recovery (storage/SPEC.md) and libprotobuf (proto/log.proto).\n"
          "  dump        every recovered record in log order, one per line: text, or JSON lines\n"
          "              (--json: {\"t_us\":..,\"kind\":..,\"record\":{..}})\n"
-         "  stats       records and bytes per kind, rate over time, gaps, alpha histogram, sectors\n"
+         "  stats       records and bytes per kind, rate over time, gaps, the longest time without a\n"
+         "              record (a hole a replay would tick through), alpha histogram, sectors\n"
          "              rejected by recovery\n"
          "  size-bench  flies each SCENARIO with the on-board logger (calm unless --wind, which\n"
          "              overrides the steady wind speed, m/s, ArduPilot SIM_WIND_SPD; repeatable) and\n"
@@ -117,6 +118,9 @@ int stats(const std::string& path) {
   }
   std::printf("gaps: %llu records, %llu records lost\n", static_cast<unsigned long long>(gaps),
               static_cast<unsigned long long>(gap_records_lost));
+  const rvp::logfile::LogSilence quiet = rvp::logfile::longest_silence(log);
+  std::printf("longest time without a record: %.3f s (from t = %.3f s)\n", static_cast<double>(quiet.length_us) * 1e-6,
+              static_cast<double>(quiet.after_us) * 1e-6);
   std::printf("alpha histogram (disturbance records):");
   for (int b = 0; b < 10; ++b) std::printf(" [%.1f,%.1f%s %u", b / 10.0, (b + 1) / 10.0, b == 9 ? "]" : ")", alpha_hist[b]);
   std::printf("\nrate over time (10 s bins, B/s):");

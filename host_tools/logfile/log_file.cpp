@@ -87,4 +87,13 @@ LogFile load_log(const std::string& path) {
   return decode_log_image(bytes, path);
 }
 
+LogSilence longest_silence(const LogFile& log) {
+  LogSilence worst;
+  for (size_t i = 1; i < log.records.size(); ++i) {  // records are sorted by t_us
+    const uint64_t gap_us = log.records[i].t_us - log.records[i - 1].t_us;
+    if (gap_us > worst.length_us) worst = {gap_us, log.records[i - 1].t_us};
+  }
+  return worst;
+}
+
 }  // namespace rvp::logfile

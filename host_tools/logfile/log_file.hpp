@@ -55,6 +55,15 @@ LogFile load_log(const std::string& path);
 // The same over a medium image in memory (tests, rvplayer fly).
 LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& name = "<memory>");
 
+// The longest stretch of the log without any record, and the time of the record before it. A
+// vehicle writes a State record every 0.5 s, so more is a hole (logging stopped, a card dropout,
+// two flights in one file) that a replay would tick through. {0, 0} for fewer than two records.
+struct LogSilence {
+  uint64_t length_us = 0;
+  uint64_t after_us = 0;
+};
+LogSilence longest_silence(const LogFile& log);
+
 // Time of a record (t_us of its message; Gap: t_first_us; 0 for an empty record).
 uint64_t record_time_us(const rvp::proto::LogRecord& r);
 // "boot", "state", "disturbance", "raw_sensors", "event", "gap" or "none".

@@ -5,3 +5,5 @@ target_compile_definitions(host_tools_logfile_onboard_log_test PRIVATE
   RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 rvp_add_gtest(host_tools_logfile_model_file_test SOURCES model_file_test.cpp
   LIBS rvp_logfile rvp_warnings HOST_ONLY)
+rvp_add_gtest(host_tools_logfile_log_silence_test SOURCES log_silence_test.cpp
+  LIBS rvp_logfile rvp_warnings HOST_ONLY)
