@@ -136,10 +136,9 @@ ReplayInput replay_input_from_log(const rvp::logfile::LogFile& log, const rvp::c
   in.accident.definition.set_crash(true);
 
   EventCollector events(&in, in.quad());
-  in.t_start_us = log.records.empty() ? 0 : log.records.front().t_us;
+  in.t_start_us = log.records.empty() ? 0 : log.records.front().t_us;  // records are sorted by t_us
   for (const rvp::logfile::LogEntry& e : log.records) {
     const rvp::proto::LogRecord& r = e.record;
-    in.t_start_us = std::min(in.t_start_us, e.t_us);
     in.t_end_us = std::max(in.t_end_us, e.t_us);
     if (r.has_event()) {
       events.add(r.event());
