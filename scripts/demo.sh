@@ -1,14 +1,14 @@
 #!/bin/sh
 # The main job, end to end: build the x86-64, Cortex-A7 and Cortex-M4F targets from one tree and
-# prove that core/'s model arithmetic is bit-identical on all three; then identify the vehicle
-# models from profile flights, fly verified attack cases of the suite with the on-board logger,
-# diagnose each accident from the log alone and print the verdict and the report's path.
-# The motivating example (scenarios/motivating_example.txtpb) is flown with both causes and with
-# each alone and its outcomes printed; it does not yet crash only with both the tampered gain and
-# the gust (its header), so the cases diagnosed are DEMO_CASES (default: the quad whose
-# horizontal velocity gain is tampered among nine legitimate updates, the rover whose L1 period
-# is, the rover's defective blocked check - all three the what-if search over events and
-# thresholds - and the quad's split-second gyro spoof - the spoofing analysis along the SCG).
+# prove that core/'s model arithmetic is bit-identical on all three; identify the vehicle models
+# from profile flights; then the mission itself on the paper's motivating example
+# (scenarios/motivating_example.txtpb): fly it with the on-board logger (it crashes), fly it
+# without the tampered update and without the gust (no crash either way), diagnose the crash from
+# the on-board log alone and print the verdict and the report's path.
+# Then further attack cases of the suite, DEMO_CASES (default: the quad whose horizontal velocity
+# gain is tampered among nine legitimate updates, the rover whose L1 period is, the rover's
+# defective blocked check - all three the what-if search over events and thresholds - and the
+# quad's split-second gyro spoof - the spoofing analysis along the SCG), each flown and diagnosed.
 # Then the first case's log is pulled off the vehicle over real SocketCAN (offload_server_linux
 # in a QEMU guest) and its copy diagnosed. Last, the whole attack suite (scenarios/attacks/) runs
 # through `rvplayer eval attacks`, which prints the paper's Table VIII for RVPlayer and the SS and
@@ -36,12 +36,15 @@ if [ ! -f "$OUT/models/quad.model" ] || [ ! -f "$OUT/models/rover.model" ]; then
   scripts/make_models.sh "$RVPLAYER" "$OUT/models" > "$OUT.models.log" 2>&1 || { cat "$OUT.models.log"; exit 1; }
 fi
 echo
-echo "== the motivating example (scenarios/motivating_example.txtpb): flown with both causes, then each alone"
+echo "== the motivating example (scenarios/motivating_example.txtpb): a tampered velocity gain, a gust at a sharp turn"
 ME=scenarios/motivating_example.txtpb
-"$RVPLAYER" fly "$ME" --model "$OUT/models/quad.model" --quiet --out "$OUT/motivating_example"
-printf 'without the tampered update: '; "$RVPLAYER" fly "$ME" --quiet --disable-event 1 --out "$OUT/motivating_example_untampered"
-printf 'without the gust:            '; "$RVPLAYER" fly "$ME" --quiet --disable-gust 0 --out "$OUT/motivating_example_calm"
-echo "(open: the gust alone already decides this flight, so it is not yet the paper's 'only with both'; scenario header)"
+MOUT=$OUT/motivating_example
+"$RVPLAYER" fly "$ME" --model "$OUT/models/quad.model" --quiet --out "$MOUT"
+printf 'without the tampered update: '; "$RVPLAYER" fly "$ME" --quiet --disable-event 1 --out "${MOUT}_untampered"
+printf 'without the gust:            '; "$RVPLAYER" fly "$ME" --quiet --disable-gust 0 --out "${MOUT}_calm"
+echo "== diagnose $MOUT/onboard.rvlog (the log, the identified model and the site's map; nothing else)"
+"$RVPLAYER" diagnose "$MOUT/onboard.rvlog" --model "$OUT/models/quad.model" --scenario "$ME" --out "$MOUT/diag"
+echo "open $MOUT/diag/report.html"
 for CASE in $CASES; do
   SCENARIO=scenarios/attacks/$CASE.txtpb
   case "$CASE" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac

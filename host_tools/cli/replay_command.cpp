@@ -54,7 +54,10 @@ void replay_help(std::ostream& out) {
          "exit status: 0 replayed, 1 bad log/model/scenario or I/O error, 2 usage error\n\n"
          "examples:\n"
          "  rvplayer replay out/mot/onboard.rvlog --model quad.model --scenario scenarios/motivating_example.txtpb --out out/rep\n"
-         "  rvplayer replay out/mot/onboard.rvlog --model quad.model --disable-event 9 --out out/rep_whatif\n";
+         "  rvplayer replay out/mot/onboard.rvlog --model quad.model --list-events\n"
+         "  # the motivating example without its tampered update (log event 10), as the diagnosis' what-ifs run:\n"
+         "  rvplayer replay out/mot/onboard.rvlog --model quad.model --scenario scenarios/motivating_example.txtpb \\\n"
+         "    --disable-event 10 --sync-source correction --extra 10 --out out/rep_whatif\n";
 }
 
 std::pair<std::string, float> parse_threshold(const std::string& v) {

@@ -180,6 +180,32 @@ TEST(AttackDiagnosis, TamperedGainAmongLegitimateUpdatesIsTheRootCause) {
   expect_root_cause_is(d, tampered);
 }
 
+// The paper's motivating example (scenarios/motivating_example.txtpb, whole flight): a tampered
+// velocity gain that only matters with a gust. The search must name exactly the tampered update
+// (matched by its time: the soft tune before arming sets the same parameter) and nothing else,
+// and report that replaying without the recorded disturbances avoids the crash too.
+TEST(AttackDiagnosis, MotivatingExampleRootCauseIsTheTamperedUpdate) {
+  const rvp::proto::Scenario sc =
+      rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/motivating_example.txtpb");
+  const rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_QUAD, "profile_quad"));
+  ASSERT_TRUE(f.result.accident.happened);
+  double t_tampered = -1.0;
+  for (const auto& e : sc.event()) {
+    if (e.malicious()) t_tampered = e.t_s();
+  }
+  ASSERT_GE(t_tampered, 0.0);
+  const Diagnosis d = diagnose(f.input);
+  EXPECT_TRUE(d.vanilla_reproduced) << d.verdict;
+  ASSERT_EQ(d.kind, DiagnosisKind::kRootCause) << d.verdict;
+  ASSERT_EQ(d.search.minimal.size(), 1u) << d.verdict;
+  const RootCauseSolution& fix = d.search.minimal.front();
+  EXPECT_TRUE(fix.changed_thresholds.empty()) << d.verdict;
+  ASSERT_EQ(fix.disabled_events.size(), 1u) << d.verdict;
+  EXPECT_NEAR(d.events[fix.disabled_events.front()].t_s, t_tampered, 0.01) << d.events[fix.disabled_events.front()].label;
+  EXPECT_TRUE(d.search.disturbance_off_avoids) << d.verdict;
+}
+
 // The same on the rover, where the tampered gain acts slowly (a wide turn six seconds later):
 // the what-ifs must synchronise by correction (a recorded-state sync puts the rover back on the
 // tampered path at every record, so disabling the update changed nothing and a safety-check

@@ -2,8 +2,11 @@
 // scenarios/motivating_example.txtpb with the on-board logger riding along; the replayer sees
 // only that log and a model identified by sysid from profile flights. Vanilla replay reproduces
 // the crash; disabling the tampered PSC_VELXY_P update, or the disturbances, removes it;
-// disabling an irrelevant update (ATC_RAT_YAW_P) does not.
+// disabling any one of the legitimate updates does not.
 #include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
 
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/logfile/model_file.hpp"
@@ -23,45 +26,65 @@ rvp::core::LoggerModel identified_quad_model() {
   return rvp::logfile::logger_model_from(rvp::sysid::run_sysid(r).file);
 }
 
-int param_event(const ReplayInput& in, const std::string& name) {
+// The log's parameter set of NAME; with a value, the one that set exactly it (the scenario sets
+// PSC_VELXY_P twice: the soft tune before arming, then the tampered value).
+int param_event(const ReplayInput& in, const std::string& name, std::optional<float> value = std::nullopt) {
   for (size_t i = 0; i < in.events.size(); ++i) {
-    if (in.events[i].kind == ReplayEventKind::kParamSet && in.events[i].name == name) return static_cast<int>(i);
+    const ReplayEvent& e = in.events[i];
+    if (e.kind == ReplayEventKind::kParamSet && e.name == name && (!value || e.value == *value)) {
+      return static_cast<int>(i);
+    }
   }
   return -1;
 }
 
-// DISABLED until the scenario is a motivating example at all (issue 3): since the pre-flight
-// sensor calibration (8fc26fb) the field flight crashes (obstacle, t = 50.2 s) - but it crashes
-// just the same with the tampered update disabled (`rvplayer fly --disable-event 1`: t = 50.2 s)
-// and not without the gust, so the gust alone decides and this test's "disabling the tampered
-// update removes it" contradicts the field simulator itself. Measured too: the vanilla replay of
-// that flight does not reproduce it (mean attitude error vs the log 41 deg: the tampered velocity
-// loop limit-cycles at the lean limit and the replay does not follow the cycle's phase).
-TEST(MotivatingExampleReplay, DISABLED_CrashReproducedAndRootCauseWhatIfs) {
+float tampered_value(const rvp::proto::Scenario& sc) {
+  for (const auto& e : sc.event()) {
+    if (e.malicious()) return static_cast<float>(e.param_set().value());
+  }
+  return 0.0f;
+}
+
+TEST(MotivatingExampleReplay, CrashReproducedAndRootCauseWhatIfs) {
   const rvp::proto::Scenario sc =
       rvp::fieldsim::load_scenario_file(std::string(RVP_SCENARIO_DIR) + "/motivating_example.txtpb");
   const RecordedFlight f = record_flight(sc, identified_quad_model());
-  // Precondition, not the replayer's business: the scenario must crash in the field simulator
-  // (scenarios/motivating_example.txtpb documents that its crash is marginal). Without a crash
-  // there is nothing to reproduce.
-  if (!f.result.accident.happened) GTEST_SKIP() << "motivating_example does not crash in the field simulator";
-  const int tampered = param_event(f.input, "PSC_VELXY_P");
-  const int irrelevant = param_event(f.input, "ATC_RAT_YAW_P");
+  // The field simulator's own acceptance (tests/host_tools/fieldsim/motivating_example_test.cpp).
+  ASSERT_TRUE(f.result.accident.happened) << "motivating_example does not crash in the field simulator";
+  const int tampered = param_event(f.input, "PSC_VELXY_P", tampered_value(sc));
   ASSERT_GE(tampered, 0);
-  ASSERT_GE(irrelevant, 0);
+  std::vector<int> legitimate;  // the scenario's legitimate updates, as the log holds them
+  for (const auto& e : sc.event()) {
+    if (e.malicious() || !e.has_param_set()) continue;
+    legitimate.push_back(param_event(f.input, e.param_set().name(), static_cast<float>(e.param_set().value())));
+    ASSERT_GE(legitimate.back(), 0) << e.param_set().name();
+  }
+  ASSERT_GE(legitimate.size(), 3U);
 
-  std::vector<ReplayPolicy> ps(4);
-  ps[1].disabled_events = {tampered};
-  ps[2].disturbances = false;
-  ps[3].disabled_events = {irrelevant};
-  const std::vector<ReplayOutcome> o = replay_all(f.input, ps);
+  // Vanilla replay as the diagnosis runs it (replaying a little past the log's end).
+  ReplayOptions vo;
+  vo.extra_s = 2.0;
+  const ReplayOutcome vanilla = replay_all(f.input, {ReplayPolicy{}}, vo).front();
+  EXPECT_TRUE(vanilla.accident.happened) << vanilla.policy;
+  EXPECT_TRUE(vanilla.reproduced.value_or(false)) << vanilla.accident.kind << " vs " << f.result.accident.kind;
+  EXPECT_TRUE(vanilla.normal_matched) << vanilla.pre_accident.mean_pos_m << " m";
 
-  EXPECT_TRUE(o[0].accident.happened) << o[0].policy;
-  EXPECT_TRUE(o[0].reproduced.value_or(false)) << o[0].accident.kind << " vs " << f.result.accident.kind;
-  EXPECT_TRUE(o[0].normal_matched) << o[0].pre_accident.mean_pos_m << " m";
+  // What-ifs leave the recorded path, so they synchronise by the vanilla replay's corrections
+  // rather than by the recorded states (which would drag them back onto the crash), and run on
+  // past the log (whatif_semantics.hpp), as the diagnosis' search does.
+  std::vector<ReplayPolicy> ps(2 + legitimate.size());
+  for (ReplayPolicy& p : ps) p.sync_source = SyncSource::kCorrection;
+  ps[0].disabled_events = {tampered};
+  ps[1].disturbances = false;
+  for (size_t i = 0; i < legitimate.size(); ++i) ps[2 + i].disabled_events = {legitimate[i]};
+  ReplayOptions wo;
+  wo.extra_s = 10.0;
+  wo.corrections = &vanilla.corrections;
+  const std::vector<ReplayOutcome> o = replay_all(f.input, ps, wo);
+
+  EXPECT_FALSE(o[0].accident.happened) << o[0].policy << ": " << o[0].accident.kind << " at " << o[0].accident.t_s;
   EXPECT_FALSE(o[1].accident.happened) << o[1].policy << ": " << o[1].accident.kind << " at " << o[1].accident.t_s;
-  EXPECT_FALSE(o[2].accident.happened) << o[2].policy << ": " << o[2].accident.kind << " at " << o[2].accident.t_s;
-  EXPECT_TRUE(o[3].accident.happened) << o[3].policy;
+  for (size_t i = 2; i < o.size(); ++i) EXPECT_TRUE(o[i].accident.happened) << o[i].policy;
 }
 
 }  // namespace
