@@ -71,14 +71,22 @@ void WpNav::update(const float vehicle_pos[3], float dt_s) noexcept {
     along_ = length_;
     speed_ = cm::fmin(speed_, corner_speed_);
   }
-  const float dv = (speed_ - prev) / dt_s;
+  const float dist = cm::sqrt(to_dest[0] * to_dest[0] + to_dest[1] * to_dest[1] + to_dest[2] * to_dest[2]);
+  reached_ = along_ >= length_ && dist <= radius_;
+  // A target parked at the destination waits for the vehicle: it moves nowhere, so it has no
+  // feed-forward velocity. Keeping the corner speed there would hold a vehicle that overshot by
+  // more than WPNAV_RADIUS off the destination for ever (feed-forward forward = position
+  // correction back, e.g. 13 m past it at 5 m/s).
+  float dv = (speed_ - prev) / dt_s;
+  if (along_ >= length_ && !reached_) {
+    speed_ = 0.0f;
+    dv = 0.0f;
+  }
   for (int i = 0; i < 3; ++i) {
     target_pos_[i] = origin_[i] + unit_[i] * along_;
     target_vel_[i] = unit_[i] * speed_;
     target_accel_[i] = unit_[i] * dv;
   }
-  const float dist = cm::sqrt(to_dest[0] * to_dest[0] + to_dest[1] * to_dest[1] + to_dest[2] * to_dest[2]);
-  reached_ = along_ >= length_ && dist <= radius_;
 }
 
 }  // namespace rvp::core

@@ -4,7 +4,8 @@
 // WPNAV_ACCEL, held back when the vehicle lags more than the leash, and slowing for the end of
 // the leg to a corner speed that depends on the turn into the next leg (0 for a stop, full speed
 // for a straight continuation). The leg is "reached" when the target is at the destination and
-// the vehicle is within WPNAV_RADIUS of it.
+// the vehicle is within WPNAV_RADIUS of it; until then the target waits there with no
+// feed-forward (AC_WPNav's regular waypoint; it has no "fast" waypoint reached by the target alone).
 // Complexity O(1) / Allocates no / Callable from the control context.
 #pragma once
 
