@@ -42,7 +42,7 @@ MOUT=$OUT/motivating_example
 "$RVPLAYER" fly "$ME" --model "$OUT/models/quad.model" --quiet --out "$MOUT"
 printf 'without the tampered update: '; "$RVPLAYER" fly "$ME" --quiet --disable-event 1 --out "${MOUT}_untampered"
 printf 'without the gust:            '; "$RVPLAYER" fly "$ME" --quiet --disable-gust 0 --out "${MOUT}_calm"
-echo "== diagnose $MOUT/onboard.rvlog (the log, the identified model and the site's map; nothing else)"
+echo "== diagnose $MOUT/onboard.rvlog (with the identified model, the site's map and planned mission, and the crash's genuine state, accident.json)"
 "$RVPLAYER" diagnose "$MOUT/onboard.rvlog" --model "$OUT/models/quad.model" --scenario "$ME" --out "$MOUT/diag"
 echo "open $MOUT/diag/report.html"
 for CASE in $CASES; do

@@ -4,7 +4,7 @@ r"""Random search for a motivating-example setting where only tampering + gust c
 Complements motivating_example_sweep.py (one setting, by hand) with a search over many.
 Written for the scenario's form before 2026-12-18 (its first event then: WPNAV_ACCEL at t 6;
 scenarios/MOTIVATING_EXAMPLE.md has what it found). Its text patterns match only that form, so on
-today's file it stops at its first pattern check; give it the old one:
+the form since 4469480 it stops at its first pattern check; give it the old one:
   git show 4469480~1:scenarios/motivating_example.txtpb > /tmp/old.txtpb; ... --scenario /tmp/old.txtpb
 
 Each setting: a soft delivery tune set by t 0 events (PSC_VELXY_P P, ATC_INPUT_TC, ATC_ACCEL_R/P_MAX,

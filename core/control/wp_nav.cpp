@@ -5,6 +5,10 @@
 
 namespace rvp::core {
 
+namespace {
+constexpr float kMinCornerSpeed_mps = 0.2f;
+}  // namespace
+
 void WpNav::load_params(const ParamTable& t) noexcept {
   max_speed_ = t.get(ParamId::WPNAV_SPEED) * 0.01f;
   accel_ = t.get(ParamId::WPNAV_ACCEL) * 0.01f;
@@ -47,6 +51,9 @@ void WpNav::start_leg(const float origin[3], const float dest[3], const float* n
     const float c = (unit_[0] * next_dir[0] + unit_[1] * next_dir[1]) / h;
     if (c > 0.0f) corner_speed_ = cm::fmin(vmax, max_speed_ * c * c);
   }
+  // A turn that leaves almost no speed is a stop: a right angle with a leg origin a few decimetres
+  // off the planned line would otherwise keep 1e-5 m/s and count as a fast waypoint.
+  if (corner_speed_ < kMinCornerSpeed_mps) corner_speed_ = 0.0f;
 }
 
 void WpNav::update(const float vehicle_pos[3], float dt_s) noexcept {
@@ -71,22 +78,19 @@ void WpNav::update(const float vehicle_pos[3], float dt_s) noexcept {
     along_ = length_;
     speed_ = cm::fmin(speed_, corner_speed_);
   }
-  const float dist = cm::sqrt(to_dest[0] * to_dest[0] + to_dest[1] * to_dest[1] + to_dest[2] * to_dest[2]);
-  reached_ = along_ >= length_ && dist <= radius_;
-  // A target parked at the destination waits for the vehicle: it moves nowhere, so it has no
-  // feed-forward velocity. Keeping the corner speed there would hold a vehicle that overshot by
-  // more than WPNAV_RADIUS off the destination for ever (feed-forward forward = position
-  // correction back, e.g. 13 m past it at 5 m/s).
-  float dv = (speed_ - prev) / dt_s;
-  if (along_ >= length_ && !reached_) {
-    speed_ = 0.0f;
-    dv = 0.0f;
-  }
+  const float dv = (speed_ - prev) / dt_s;
   for (int i = 0; i < 3; ++i) {
     target_pos_[i] = origin_[i] + unit_[i] * along_;
     target_vel_[i] = unit_[i] * speed_;
     target_accel_[i] = unit_[i] * dv;
   }
+  const float dist = cm::sqrt(to_dest[0] * to_dest[0] + to_dest[1] * to_dest[1] + to_dest[2] * to_dest[2]);
+  // A corner the target passes at speed is a fast waypoint (Copter AUTO makes every zero-delay
+  // waypoint followed by another one fast): reached when the target arrives, wherever the vehicle
+  // is. Requiring the vehicle within WPNAV_RADIUS there as well would park a moving target: its
+  // feed-forward then holds a vehicle that passed the waypoint off to one side away from it. A stop
+  // (corner speed 0: a turn of 90 deg or more, or the last item) still waits for the vehicle.
+  reached_ = along_ >= length_ && (corner_speed_ > 0.0f || dist <= radius_);
 }
 
 }  // namespace rvp::core

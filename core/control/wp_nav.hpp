@@ -3,9 +3,10 @@
 // WPNAV_SPEED (horizontal; climb/descent limited by WPNAV_SPEED_UP/DN), accelerating at
 // WPNAV_ACCEL, held back when the vehicle lags more than the leash, and slowing for the end of
 // the leg to a corner speed that depends on the turn into the next leg (0 for a stop, full speed
-// for a straight continuation). The leg is "reached" when the target is at the destination and
-// the vehicle is within WPNAV_RADIUS of it; until then the target waits there with no
-// feed-forward (AC_WPNav's regular waypoint; it has no "fast" waypoint reached by the target alone).
+// for a straight continuation). The leg is "reached" when the target is at the destination, and
+// for a stop (corner speed 0) also the vehicle within WPNAV_RADIUS of it. A corner passed at speed
+// is AC_WPNav's fast waypoint; a stop is its regular one (DEVIATION: Copter 4.0 makes every
+// zero-delay waypoint followed by another fast, sharp turns included).
 // Complexity O(1) / Allocates no / Callable from the control context.
 #pragma once
 

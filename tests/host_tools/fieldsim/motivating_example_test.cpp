@@ -61,6 +61,8 @@ TEST(MotivatingExample, NoCrashWithoutTheTamperedUpdate) {
   o.disabled_events.insert(tampered_event(s));
   const FlightResult r = fly(s, o);
   EXPECT_FALSE(r.accident.happened) << r.accident.kind << " at " << r.accident.t_s;
+  EXPECT_TRUE(r.mission_complete) << "ends in " << r.final_mode << " at N " << r.final_pos_ned_m.x() << " E "
+                                  << r.final_pos_ned_m.y();
 }
 
 // Roll/pitch body-rate RMS over the calm cruise north, before the gust (t 15-40 s): a velocity
@@ -90,6 +92,7 @@ TEST(MotivatingExample, NoCrashWithoutTheGustAndTheTamperingIsLatent) {
   CruiseRateRms tampered;
   const FlightResult r = fly(s, calm, &tampered);
   EXPECT_FALSE(r.accident.happened) << r.accident.kind << " at " << r.accident.t_s;
+  EXPECT_TRUE(r.mission_complete);
   EXPECT_LT(r.crosstrack_max_m, 1.5);
 
   FlyOptions calm_untampered = calm;
@@ -98,6 +101,24 @@ TEST(MotivatingExample, NoCrashWithoutTheGustAndTheTamperingIsLatent) {
   fly(s, calm_untampered, &soft);
   ASSERT_GT(soft.rms_degps(), 0.0);
   EXPECT_LT(tampered.rms_degps(), 3.0 * soft.rms_degps()) << "soft tune " << soft.rms_degps() << " deg/s";
+}
+
+// Not one seed's luck: over seeds 1-10 neither cause alone ever crashes, and both together crash
+// on most of them (the seed sweep in the scenario's header: 23 of 40, each alone 0 of 40).
+TEST(MotivatingExample, OnlyBothCrashOverTenSeeds) {
+  rvp::proto::Scenario s = motivating();
+  int both = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    s.set_seed(seed);
+    FlyOptions tampering_alone;
+    tampering_alone.disabled_gusts.insert(0);
+    FlyOptions gust_alone;
+    gust_alone.disabled_events.insert(tampered_event(s));
+    EXPECT_FALSE(fly(s, tampering_alone).accident.happened) << "seed " << seed << ", tampering alone";
+    EXPECT_FALSE(fly(s, gust_alone).accident.happened) << "seed " << seed << ", gust alone";
+    both += fly(s, FlyOptions{}).accident.happened ? 1 : 0;
+  }
+  EXPECT_GE(both, 5);
 }
 
 // No legitimate update is a cause: disabling any one of them leaves the crash (paper Fig. 5b).
