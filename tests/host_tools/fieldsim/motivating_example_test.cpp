@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/control/param_table.hpp"
+#include "core/math/basic.hpp"
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 
@@ -30,7 +32,8 @@ TEST(MotivatingExample, ScenarioHasTheTamperedGainAndLegitimateUpdates) {
   const int id = tampered_event(s);
   ASSERT_GE(id, 0);
   EXPECT_EQ(s.event(id).param_set().name(), "PSC_VELXY_P");
-  double before = 2.0;  // Copter 4.0 default, unless an earlier event set it
+  // The shipped default, unless an earlier event set it.
+  double before = rvp::core::ParamTable(rvp::core::Vehicle::kCopter).get(rvp::core::ParamId::PSC_VELXY_P);
   for (int i = 0; i < id; ++i) {
     if (s.event(i).param_set().name() == "PSC_VELXY_P") before = s.event(i).param_set().value();
   }
@@ -74,7 +77,7 @@ class CruiseRateRms final : public FlightObserver {
     sum_sq_ += r.truth->rates_body_radps.head<2>().squaredNorm();
     ++n_;
   }
-  double rms_degps() const { return n_ == 0 ? 0.0 : std::sqrt(sum_sq_ / static_cast<double>(n_)) * 57.29578; }
+  double rms_degps() const { return n_ == 0 ? 0.0 : std::sqrt(sum_sq_ / static_cast<double>(n_)) * rvp::math::kRadToDeg; }
 
  private:
   double sum_sq_ = 0.0;
