@@ -55,7 +55,14 @@ void VirtualVehicle::step(const rvp::core::ActuatorCommand& u, const Disturbance
     n.vel_ned_mps[i] += dt_s * d.lin_accel_ned_mps2[i];
     n.rates_body_radps[i] += dt_s * d.ang_accel_body_radps2[i];
   }
-  if (!quad_) {  // planar: the rover model owns N, E, yaw only
+  if (!quad_) {
+    // Planar: the rover model owns N, E, yaw only. What it does not model is held from the last
+    // synchronisation (height and tilt of the ground it drives on, as the vehicle estimated them)
+    // with zero rate — not reset to 0, which put the replayed rover at D = 0 m level however high
+    // its log said the ground was (0.11-0.16 m of every rover replay's error vs its own log).
+    n.pos_ned_m[2] = s_.pos_ned_m[2];
+    n.euler_rad[0] = s_.euler_rad[0];
+    n.euler_rad[1] = s_.euler_rad[1];
     n.vel_ned_mps[2] = 0.0f;
     n.rates_body_radps[0] = 0.0f;
     n.rates_body_radps[1] = 0.0f;

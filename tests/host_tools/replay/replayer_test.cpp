@@ -147,6 +147,35 @@ TEST(Replayer, SyncOffNeverTouchesTheState) {
   }
 }
 
+// The rover model predicts N, E and yaw only. Its log says the ground is 0.4 m above the origin
+// (D = -0.4) and tilted 2 deg in roll, 1 deg in pitch: between records the replayed rover stays
+// there instead of dropping to D = 0 level.
+TEST(Replayer, RoverHoldsTheHeightAndTiltItsModelDoesNotPredict) {
+  ReplayInput in = passive_rover_input(3.0);
+  const float roll_rad = 2.0f * 3.14159265f / 180.0f, pitch_rad = 1.0f * 3.14159265f / 180.0f;
+  for (int k = 0; k <= 6; ++k) {
+    StateSample s;
+    s.t_us = static_cast<uint64_t>(k) * 500000u;
+    s.state.pos_ned_m[2] = -0.4f;
+    s.state.euler_rad[0] = roll_rad;
+    s.state.euler_rad[1] = pitch_rad;
+    in.states.push_back(s);
+  }
+  for (bool sync : {true, false}) {
+    ReplayPolicy p;
+    p.state_sync = sync;
+    const ReplayOutcome o = replay(in, p);
+    ASSERT_FALSE(o.trace.empty());
+    for (const ReplaySample& s : o.trace) {
+      ASSERT_EQ(s.state.pos_ned_m[2], -0.4f) << "sync " << sync << " t_us " << s.t_us;
+      ASSERT_EQ(s.state.euler_rad[0], roll_rad) << "sync " << sync << " t_us " << s.t_us;
+      ASSERT_EQ(s.state.euler_rad[1], pitch_rad) << "sync " << sync << " t_us " << s.t_us;
+      ASSERT_EQ(s.state.vel_ned_mps[2], 0.0f);
+    }
+    EXPECT_NEAR(o.pre_accident.mean_pos_m, 0.0, 1e-6) << "sync " << sync;
+  }
+}
+
 TEST(Replayer, StrongDownwardDisturbanceCrashesAndRemovingItDoesNot) {
   ReplayInput in = quad_mission_input(12.0);
   in.disturbances.clear();
