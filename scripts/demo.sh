@@ -31,19 +31,35 @@ OUT=${DEMO_OUT:-out/demo}
 CASES=${DEMO_CASES:-${DEMO_CASE:-p01_quad_square_vel_p p02_rover_zigzag_l1_period c01_rover_crash_check s02_quad_short_spoof}}
 mkdir -p "$OUT"
 echo
-if [ ! -f "$OUT/models/quad.model" ] || [ ! -f "$OUT/models/rover.model" ]; then
-  echo "== system identification: profile flights -> $OUT/models/{quad,rover}.model"
-  scripts/make_models.sh "$RVPLAYER" "$OUT/models" > "$OUT.models.log" 2>&1 || { cat "$OUT.models.log"; exit 1; }
-fi
+# Always re-identified (about 15 s): a model cached from an older build would carry that build's
+# E_max and coefficients into this one's logger and replayer.
+echo "== system identification: profile flights -> $OUT/models/{quad,rover}.model"
+scripts/make_models.sh "$RVPLAYER" "$OUT/models" > "$OUT.models.log" 2>&1 || { cat "$OUT.models.log"; exit 1; }
 echo
+# expect_accident DIR true|false WHAT: the demo's claims are checked, not only printed.
+expect_accident() {
+  grep -q "\"accident\": $2" "$1/accident.json" || {
+    echo "demo: expected \"accident\": $2 $3 ($1/accident.json)" >&2
+    exit 1
+  }
+}
 echo "== the motivating example (scenarios/motivating_example.txtpb): a tampered velocity gain, a gust at a sharp turn"
 ME=scenarios/motivating_example.txtpb
 MOUT=$OUT/motivating_example
 "$RVPLAYER" fly "$ME" --model "$OUT/models/quad.model" --quiet --out "$MOUT"
+expect_accident "$MOUT" true "with both causes"
 printf 'without the tampered update: '; "$RVPLAYER" fly "$ME" --quiet --disable-event 1 --out "${MOUT}_untampered"
+expect_accident "${MOUT}_untampered" false "without the tampered update"
 printf 'without the gust:            '; "$RVPLAYER" fly "$ME" --quiet --disable-gust 0 --out "${MOUT}_calm"
+expect_accident "${MOUT}_calm" false "without the gust"
 echo "== diagnose $MOUT/onboard.rvlog (with the identified model, the site's map and planned mission, and the crash's genuine state, accident.json)"
-"$RVPLAYER" diagnose "$MOUT/onboard.rvlog" --model "$OUT/models/quad.model" --scenario "$ME" --out "$MOUT/diag"
+"$RVPLAYER" diagnose "$MOUT/onboard.rvlog" --model "$OUT/models/quad.model" --scenario "$ME" --out "$MOUT/diag" \
+  > "$MOUT/diagnose.txt"
+cat "$MOUT/diagnose.txt"
+grep -q 'root cause: parameter update PSC_VELXY_P 0.6→5.7 at t=9.0 s' "$MOUT/diagnose.txt" || {
+  echo "demo: the diagnosis did not name the tampered update (event 1, PSC_VELXY_P at t=9 s)" >&2
+  exit 1
+}
 echo "open $MOUT/diag/report.html"
 for CASE in $CASES; do
   SCENARIO=scenarios/attacks/$CASE.txtpb
@@ -61,6 +77,11 @@ done
 # build serves the first case's card image on a real kernel CAN bus (vcan0 in a QEMU guest,
 # scripts/vm_can.sh) and `rvplayer offload pull` copies it; the copy is diagnosed again.
 set -- $CASES
+if [ $# = 0 ]; then
+  echo
+  echo "(CAN offload skipped: DEMO_CASES names no attack case to pull)"
+  set -- ""
+fi
 OFF=$OUT/$1
 A7_SERVER=build/host/cross-a7/platform/linux/offload_server_linux
 X86_SERVER=build/host/platform/linux/offload_server_linux
@@ -72,12 +93,17 @@ pull_over_can() {  # pull_over_can SERVER [qemu-arm]
     "$PWD/$OFF/pulled.rvlog" ${2:-} || RC=$?
 }
 RC=1
-if [ -x "$A7_SERVER" ]; then
+[ -n "$1" ] || RC=skip
+if [ "$RC" = skip ]; then
+  :
+elif [ -x "$A7_SERVER" ]; then
   pull_over_can "$A7_SERVER" qemu-arm
   [ "$RC" = 0 ] || [ "$RC" = 77 ] || echo "(the Cortex-A7 server failed with status $RC; the x86-64 build serves instead)"
 fi
-if [ "$RC" != 0 ] && [ "$RC" != 77 ]; then pull_over_can "$X86_SERVER"; fi
-if [ "$RC" = 77 ]; then
+if [ "$RC" != 0 ] && [ "$RC" != 77 ] && [ "$RC" != skip ]; then pull_over_can "$X86_SERVER"; fi
+if [ "$RC" = skip ]; then
+  :
+elif [ "$RC" = 77 ]; then
   echo "(CAN offload skipped: this machine cannot boot the guest, see above)"
 elif [ "$RC" != 0 ]; then
   exit "$RC"

@@ -76,10 +76,6 @@ std::vector<EventCandidate> event_candidates(const replay::ReplayInput& in, std:
   return out;
 }
 
-// A what-if replay runs this long past the log's end: an accident avoided must not merely be
-// postponed beyond the log (a slower cruise speed reaches the same wide turn seconds later).
-constexpr double kWhatIfHorizon_s = 10.0;
-
 ReplayPolicy policy_of(const WhatIfConfig& c, const std::vector<ThresholdCandidate>& th,
                        const std::vector<size_t>& event_index) {
   ReplayPolicy p;

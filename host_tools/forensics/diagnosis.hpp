@@ -54,12 +54,17 @@ namespace rvp::forensics {
 // "not reproduced". Every diagnosis replay therefore runs 2 s past the log's end (the held
 // disturbance, no further syncs): the tolerance on the accident's timing, which must cover an
 // oscillation criterion's window (1 s in the suite) after the last record. (What-if replays of
-// the search run further still: kWhatIfHorizon_s in diagnosis.cpp.)
+// the search run further still: kWhatIfHorizon_s.)
 inline replay::ReplayOptions diagnosis_replay_options() {
   replay::ReplayOptions o;
   o.extra_s = 2.0;
   return o;
 }
+
+// A what-if replay of the search runs this long past the log's end: an accident avoided must not
+// merely be postponed beyond the log (a slower cruise speed reaches the same wide turn seconds
+// later).
+inline constexpr double kWhatIfHorizon_s = 10.0;
 
 struct DiagnosisOptions {
   unsigned threads = 2;

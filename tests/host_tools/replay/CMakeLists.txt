@@ -6,7 +6,7 @@ rvp_add_gtest(host_tools_replay_test
 # End to end (field simulator + on-board logger + sysid + replay): a few seconds.
 rvp_add_gtest(host_tools_replay_e2e_test
   SOURCES motivating_example_replay_test.cpp ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid/profile_flights.cpp
-  LIBS rvp_replay_eval rvp_sysid HOST_ONLY)
+  LIBS rvp_replay_eval rvp_sysid rvp_diagnosis HOST_ONLY)
 target_compile_definitions(host_tools_replay_e2e_test PRIVATE RVP_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_include_directories(host_tools_replay_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/host_tools/sysid)
 # The CLI's argument checks on a real rover log (a few seconds: rover flights are 50 Hz).

@@ -5,10 +5,12 @@
 // disabling any one of the legitimate updates does not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
 #include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/forensics/diagnosis.hpp"
 #include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
 #include "host_tools/replay/replay_executor.hpp"
@@ -62,8 +64,7 @@ TEST(MotivatingExampleReplay, CrashReproducedAndRootCauseWhatIfs) {
   ASSERT_GE(legitimate.size(), 3U);
 
   // Vanilla replay as the diagnosis runs it (replaying a little past the log's end).
-  ReplayOptions vo;
-  vo.extra_s = 2.0;
+  const ReplayOptions vo = rvp::forensics::diagnosis_replay_options();
   const ReplayOutcome vanilla = replay_all(f.input, {ReplayPolicy{}}, vo).front();
   EXPECT_TRUE(vanilla.accident.happened) << vanilla.policy;
   EXPECT_TRUE(vanilla.reproduced.value_or(false)) << vanilla.accident.kind << " vs " << f.result.accident.kind;
@@ -77,8 +78,8 @@ TEST(MotivatingExampleReplay, CrashReproducedAndRootCauseWhatIfs) {
   ps[0].disabled_events = {tampered};
   ps[1].disturbances = false;
   for (size_t i = 0; i < legitimate.size(); ++i) ps[2 + i].disabled_events = {legitimate[i]};
-  ReplayOptions wo;
-  wo.extra_s = 10.0;
+  ReplayOptions wo = rvp::forensics::diagnosis_replay_options();
+  wo.extra_s = std::max(wo.extra_s, rvp::forensics::kWhatIfHorizon_s);
   wo.corrections = &vanilla.corrections;
   const std::vector<ReplayOutcome> o = replay_all(f.input, ps, wo);
 
