@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "host_tools/importers/ardupilot_ticks.hpp"
+#include "host_tools/importers/import_text.hpp"
 #include "host_tools/importers/tick_grid.hpp"
 
 namespace rvp::importers {
@@ -61,7 +62,7 @@ LocalFrame choose_origin(const ArdupilotStreams& s, std::vector<std::string>& wa
 
 float param_or(const ParamValues& p, const std::string& name, float fallback, bool* defaulted) {
   const auto it = p.find(name);
-  if (it == p.end() || std::fabs(it->second) < 0.5f) {  // 0: unset (ArduCopter then uses RC3's range)
+  if (it == p.end() || std::fabs(it->second) < 0.5f) {  // 0: unset
     *defaulted = true;
     return fallback;
   }
@@ -81,6 +82,14 @@ PwmChannel servo_channel(const ParamValues& p, int n, std::vector<std::string>& 
   return c;
 }
 
+std::string us_text(float a, float b) {
+  char range[48];
+  std::snprintf(range, sizeof range, "%g/%g us", static_cast<double>(a), static_cast<double>(b));
+  return range;
+}
+
+// ArduCopter drives its motors over MOT_PWM_MIN..MAX only when both are set and make a range;
+// otherwise over the throttle channel's RC range, both ends from there (not mixed with MOT_PWM).
 PwmScaling pwm_scaling(const ParamValues& p, ImportedVehicle v, std::vector<std::string>& warnings) {
   PwmScaling s;
   if (v == ImportedVehicle::kRover) {
@@ -88,13 +97,49 @@ PwmScaling pwm_scaling(const ParamValues& p, ImportedVehicle v, std::vector<std:
     s.throttle = servo_channel(p, 3, warnings);
     return s;
   }
-  bool def = false;
-  s.mot_min_us = param_or(p, "MOT_PWM_MIN", 1000.0f, &def);
-  s.mot_max_us = param_or(p, "MOT_PWM_MAX", 2000.0f, &def);
-  if (def) {
-    char range[64];
-    std::snprintf(range, sizeof range, "%g/%g us", static_cast<double>(s.mot_min_us), static_cast<double>(s.mot_max_us));
-    warnings.push_back(std::string("MOT_PWM_MIN/MAX unset in the log: motors normalised with ") + range);
+  const auto value = [&p](const std::string& name, float* out) {
+    const auto it = p.find(name);
+    if (it == p.end() || !std::isfinite(it->second)) return false;
+    *out = it->second;
+    return true;
+  };
+  float mot_min = 0.0f, mot_max = 0.0f;
+  value("MOT_PWM_MIN", &mot_min);
+  value("MOT_PWM_MAX", &mot_max);
+  if (mot_min > 0.0f && mot_max > 0.0f && mot_max > mot_min) {
+    s.mot_min_us = mot_min;
+    s.mot_max_us = mot_max;
+    return s;
+  }
+  constexpr int kDefaultThrottleChannel = 3;  // RCMAP_THROTTLE's default
+  constexpr int kRcChannels = 16;
+  std::vector<std::string> assumed;
+  float mapped = 0.0f;
+  int ch = kDefaultThrottleChannel;
+  if (!value("RCMAP_THROTTLE", &mapped)) {
+    assumed.push_back("RCMAP_THROTTLE not in the log: channel 3 assumed");
+  } else if (mapped >= 1.0f && mapped <= static_cast<float>(kRcChannels)) {
+    ch = static_cast<int>(std::lround(mapped));
+  } else {
+    assumed.push_back("RCMAP_THROTTLE " + number_text(mapped) + " is no RC channel: channel 3 assumed");
+  }
+  const std::string rc = "RC" + std::to_string(ch) + "_";
+  constexpr float kRcMinDefault = 1100.0f, kRcMaxDefault = 1900.0f;  // RCn_MIN/MAX defaults
+  float rc_min = 0.0f, rc_max = 0.0f;
+  const bool have_min = value(rc + "MIN", &rc_min), have_max = value(rc + "MAX", &rc_max);
+  if (!have_min || !have_max || !(rc_max > rc_min)) {
+    const std::string why = have_min && have_max ? us_text(rc_min, rc_max) + " no range" : "not both in the log";
+    assumed.push_back(rc + "MIN/MAX " + why + ": the RC defaults " + us_text(kRcMinDefault, kRcMaxDefault) + " assumed");
+    rc_min = kRcMinDefault;
+    rc_max = kRcMaxDefault;
+  }
+  s.mot_min_us = rc_min;
+  s.mot_max_us = rc_max;
+  if (!assumed.empty()) {
+    std::string w = "MOT_PWM_MIN/MAX unset or no range, so motors are normalised with the throttle channel's " + rc +
+                    "MIN/MAX as ArduCopter does";
+    for (const std::string& a : assumed) w += "; " + a;
+    warnings.push_back(w);
   }
   return s;
 }
@@ -104,6 +149,11 @@ void damage_warnings(const dataflash::ReadStats& r, std::vector<std::string>& w)
     w.push_back(std::to_string(r.garbage_bytes) + " bytes in " + std::to_string(r.garbage_runs) +
                 " stretches were not DataFlash messages and were skipped (first at offset " +
                 std::to_string(r.first_garbage_offset) + ")");
+  }
+  if (r.messages_before_garbage > 0) {
+    w.push_back(std::to_string(r.messages_before_garbage) + " messages right before garbage were skipped with it (the first: " +
+                r.first_message_before_garbage_name + " at offset " + std::to_string(r.first_message_before_garbage_offset) +
+                "): with no checksum, the damage may have begun inside them");
   }
   if (r.unknown_type_headers > 0) {
     w.push_back(std::to_string(r.unknown_type_headers) + " message headers of types no FMT defines were skipped");
@@ -217,7 +267,8 @@ std::string ardupilot_import_report(const ArdupilotImport& imp) {
     << " Hz\nticks: " << f.ticks.size() << "\nevents: " << f.events.size() << "\nestimate from: "
     << (imp.streams.kf_source.empty() ? "POS/GPS" : imp.streams.kf_source) << "\n\nbytes: " << imp.read.file_bytes
     << "\nmessages decoded: " << imp.read.messages << "\nskipped: " << imp.read.garbage_bytes << " bytes in "
-    << imp.read.garbage_runs << " stretches, " << imp.read.unknown_type_headers << " unknown-type headers, "
+    << imp.read.garbage_runs << " stretches, " << imp.read.messages_before_garbage << " messages right before garbage, "
+    << imp.read.unknown_type_headers << " unknown-type headers, "
     << imp.read.bad_length_messages << " bad-length messages, torn tail " << imp.read.torn_tail_bytes << " bytes\n";
   o << "\nmapped messages (type count):\n";
   for (const auto& [name, n] : imp.streams.mapped) o << "  " << name << " " << n << "\n";

@@ -9,13 +9,16 @@
 //   frame.gps   GPS Lat/Lng/Alt (NED from the origin), Spd/GCrs/VZ (NED velocity), NSats,
 //               Status >= 3 = fix; hacc from GPA HAcc, else HDop (warned); fresh on arrival
 //   frame.baro  BARO Alt; frame.mag MAG MagX/Y/Z (mGauss -> Gauss); frame.range RFND Dist,
-//               Stat 4 = healthy; each fresh on the first tick at or after its arrival
+//               Stat 4 = healthy (older RFND: Dist1, healthy if > 0); each fresh on the first
+//               tick at or after its arrival
 //   estimate    XKF1 (EKF3 core 0) or NKF1 (EKF2) PN/PE/PD, VN/VE/VD interpolated to the tick,
 //               else POS + GPS velocity (warned); attitude ATT Roll/Pitch/Yaw (deg, interpolated);
 //               body rates the tick's gyro. Rover: x, y, yaw, vx, vy and yaw rate only.
 //   command     RCOU held to the tick. Quad: C1..C4 = motors 1..4 (ArduPilot's X order is ours),
-//               (pwm - MOT_PWM_MIN) / (MOT_PWM_MAX - MOT_PWM_MIN) from the log's PARM (1000/2000
-//               with a warning if unset). Rover: throttle C3 and steering C1 about SERVOn_TRIM,
+//               (pwm - MOT_PWM_MIN) / (MOT_PWM_MAX - MOT_PWM_MIN) from the log's PARM; as in
+//               ArduCopter, if those are not both > 0 with MAX > MIN, both ends are the throttle
+//               channel's RCn_MIN/MAX (n = RCMAP_THROTTLE, 3), 1100/1900 with a warning if
+//               missing. Rover: throttle C3 and steering C1 about SERVOn_TRIM,
 //               scaled by SERVOn_MIN/MAX to -1..1 (1100/1500/1900 with a warning if unset).
 //   events      ardupilot_events.hpp (PARM, MODE, EV/ARM, CMD/MISE)
 //   origin      ORGN Type 0 (the EKF origin), else the first GPS 3D fix (warned)

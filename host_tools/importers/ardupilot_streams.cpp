@@ -52,7 +52,10 @@ class Collector {
   uint64_t time_of(const df::MessageView& m) {
     const double us = time_field_us(m, "TimeUS");
     if (us >= 0.0) return static_cast<uint64_t>(us);
-    const double ms = time_field_us(m, "TimeMS");
+    // Before TimeUS, a GPS message's TimeMS was the GPS time of week (up to 7 days) and its
+    // boot time was T: taken as boot time, the fix and the untimed messages after it land hours off.
+    const bool gps_time_of_week = (m.name() == "GPS" || m.name() == "GPS2") && m.has("TimeMS") && m.has("T");
+    const double ms = time_field_us(m, gps_time_of_week ? "T" : "TimeMS");
     if (ms >= 0.0 && ms < 9.2e15) return static_cast<uint64_t>(ms * 1000.0);
     if (m.name() != "FMT") ++s_.messages_without_time;
     return t_us_;
@@ -126,7 +129,11 @@ class Collector {
   bool rfnd(const df::MessageView& m) {
     if (!instance0(m, "Instance") || !instance0(m)) return false;
     constexpr int kRangeFinderGood = 4;  // RangeFinder::Status::Good
-    s_.range_m.push_back({t_us_, as_float(m, "Dist"), as_int(m, "Stat", kRangeFinderGood) == kRangeFinderGood});
+    // Older layouts log every sensor in one message (Dist1, Dist2, ...) and no status; there a
+    // distance of 0 is how ArduPilot says the sensor has no reading.
+    const float dist = m.has("Dist") ? as_float(m, "Dist") : as_float(m, "Dist1");
+    const bool healthy = m.has("Stat") ? as_int(m, "Stat") == kRangeFinderGood : dist > 0.0f;
+    s_.range_m.push_back({t_us_, dist, healthy});
     return true;
   }
 

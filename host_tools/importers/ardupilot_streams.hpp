@@ -5,7 +5,8 @@
 //
 // offset: of the message in the file (orders events of equal time as they were written).
 // Units are converted here, once: degrees stay degrees (converted where used), lat/lng in
-// degrees, MAG milligauss -> gauss, TimeMS (very old logs) -> microseconds.
+// degrees, MAG milligauss -> gauss, TimeMS (very old logs) -> microseconds; in those logs a
+// GPS/GPS2 TimeMS is the GPS time of week and its boot time is T (ms), which is used instead.
 #pragma once
 #include <cstdint>
 #include <map>

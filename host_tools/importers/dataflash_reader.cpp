@@ -167,8 +167,13 @@ class Parser {
         }
         // Bytes that are no message follow: whatever overwrote them may have torn this one too
         // (DataFlash has no checksum), so it goes with the garbage rather than into the flight.
+        if (stats_.messages_before_garbage++ == 0) {
+          stats_.first_message_before_garbage_offset = pos;
+          stats_.first_message_before_garbage_name = formats_[b_[pos + 2]].name;
+        }
+      } else if (header_bytes(pos)) {
+        ++stats_.unknown_type_headers;
       }
-      if (header_bytes(pos)) ++stats_.unknown_type_headers;
       const size_t next = resync(pos + 1);
       skip(pos, next);
       pos = next;

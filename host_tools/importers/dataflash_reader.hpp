@@ -14,7 +14,7 @@
 //     the next header whose type has a FMT and whose message fits, followed by another header or
 //     the end of the file (two consistent headers in a row make a false sync unlikely). The
 //     message right before garbage is skipped with it: DataFlash has no checksum, and the damage
-//     that wrote the garbage may have begun inside it;
+//     that wrote the garbage may have begun inside it (messages_before_garbage);
 //   - a header of a type no FMT defined: skipped like garbage (its length is unknown);
 //   - a FMT whose length disagrees with its format string: its messages are framed by the
 //     declared length but not decoded (bad_length_messages);
@@ -94,6 +94,11 @@ struct ReadStats {
   uint64_t bad_length_messages = 0;   // messages of a FMT whose length disagrees with its format
   uint64_t torn_tail_bytes = 0;       // an incomplete last message
   uint64_t first_garbage_offset = 0;  // where the first skipped run began (if garbage_runs > 0)
+  // Messages of a defined type skipped with the garbage right after them (counted in garbage_bytes,
+  // not in unknown_type_headers); the first one's offset and type name.
+  uint64_t messages_before_garbage = 0;
+  uint64_t first_message_before_garbage_offset = 0;
+  std::string first_message_before_garbage_name;
   std::map<std::string, uint64_t> per_name;  // decoded messages per type name
 };
 

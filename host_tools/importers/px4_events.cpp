@@ -7,6 +7,8 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/control/param_table.hpp"
 #include "host_tools/importers/px4_mode_map.hpp"
@@ -90,7 +92,34 @@ struct PlannedItem {
   uint16_t cmd = 0;
   double lat_deg = 0.0, lon_deg = 0.0, alt_m = 0.0;
   bool alt_relative = true;
+  double home_above_origin_m = 0.0;  // what a relative alt_m is measured from
   float param = 0.0f;
+};
+
+// home_position's valid altitudes (AMSL) in time order: PX4 moves home (at arming, by command),
+// and an item's relative altitude is above the home in force when the navigator took it.
+class HomeAltitudes {
+ public:
+  explicit HomeAltitudes(const TopicSeries& s) {
+    const int alt = s.col("alt"), valid = s.col("valid_alt");
+    for (size_t i = 0; i < s.size(); ++i) {
+      const double a = s.at(i, alt);
+      if (std::isfinite(a) && (valid < 0 || s.at(i, valid) > 0.5)) samples_.emplace_back(s.t_us(i), a);
+    }
+  }
+  bool known() const { return !samples_.empty(); }
+  // The latest at or before t; an item logged before any home was set gets the first one.
+  double at(uint64_t t_us) const {
+    double a = samples_.front().second;
+    for (const auto& [t, alt] : samples_) {
+      if (t > t_us) break;
+      a = alt;
+    }
+    return a;
+  }
+
+ private:
+  std::vector<std::pair<uint64_t, double>> samples_;
 };
 
 Event mission_event(EventKind kind, uint64_t t_us, uint16_t seq, uint16_t count, const PlannedItem* item,
@@ -107,14 +136,15 @@ Event mission_event(EventKind kind, uint64_t t_us, uint16_t seq, uint16_t count,
     e.mission.cmd = item->cmd;
     e.mission.x_m = static_cast<float>(ned[0]);
     e.mission.y_m = static_cast<float>(ned[1]);
-    e.mission.z_m = static_cast<float>(item->alt_relative ? item->alt_m : -ned[2]);
+    e.mission.z_m = static_cast<float>(item->alt_relative ? item->alt_m + item->home_above_origin_m : -ned[2]);
     e.mission.param = item->param;
   }
   return e;
 }
 
 // navigator_mission_item: the items as they became current, by sequence number.
-std::map<uint16_t, PlannedItem> planned_items(const TopicSeries& s) {
+std::map<uint16_t, PlannedItem> planned_items(const TopicSeries& s, const HomeAltitudes& home,
+                                              const GeoOrigin& origin) {
   std::map<uint16_t, PlannedItem> items;
   const int seq = s.col("sequence_current"), cmd = s.col("nav_cmd"), lat = s.col("latitude"),
             lon = s.col("longitude"), alt = s.col("altitude"), rel = s.col("altitude_is_relative"),
@@ -130,6 +160,7 @@ std::map<uint16_t, PlannedItem> planned_items(const TopicSeries& s) {
     it.lon_deg = s.at(i, lon);
     it.alt_m = s.at(i, alt);
     it.alt_relative = rel < 0 || s.at(i, rel) > 0.5;
+    if (it.alt_relative && home.known() && origin.valid) it.home_above_origin_m = home.at(s.t_us(i)) - origin.alt_m;
     it.param = hold < 0 ? 0.0f : static_cast<float>(s.at(i, hold));
     items[static_cast<uint16_t>(q)] = it;
   }
@@ -210,7 +241,17 @@ void import_px4_mission(const UlogFile& log, const Px4EventContext& ctx, Importe
     f->warnings.push_back("no mission_result or navigator_mission_item: no mission imported");
     return;
   }
-  const std::map<uint16_t, PlannedItem> items = planned_items(items_topic);
+  const TopicSeries home_topic(log.topic("home_position"));
+  const HomeAltitudes home(home_topic);
+  const std::map<uint16_t, PlannedItem> items = planned_items(items_topic, home, ctx.origin);
+  const bool any_relative =
+      std::any_of(items.begin(), items.end(), [](const auto& kv) { return kv.second.alt_relative; });
+  if (any_relative && !home.known()) {
+    f->warnings.push_back(std::string(home_topic.present() ? "home_position has no valid altitude"
+                                                           : "no home_position") +
+                          ": relative mission altitudes are taken as above the origin (home's height above it "
+                          "unknown, 0 assumed)");
+  }
   const uint16_t total = mission_total(result, items.empty() ? 0 : items.rbegin()->first + 1u);
   for (const auto& [seq, item] : items) {
     f->events.push_back(mission_event(EventKind::kMissionItem, ctx.first_tick_us, seq, total, &item, ctx.origin));

@@ -23,7 +23,8 @@ void import_px4_params(const UlogFile& log, const Px4EventContext& ctx, Imported
 void import_px4_status(const UlogFile& log, ImportedFlight* f);
 // The mission as far as the log shows it (PX4 does not log the upload): one kMissionItem per item
 // navigator_mission_item shows, at first_tick_us; kMissionCurrent at each change of the current
-// item (mission_result.seq_current, else navigator_mission_item.sequence_current).
+// item (mission_result.seq_current, else navigator_mission_item.sequence_current). z_m is above
+// ctx.origin: a relative altitude gets home_position's height above it (none without that topic).
 void import_px4_mission(const UlogFile& log, const Px4EventContext& ctx, ImportedFlight* f);
 
 }  // namespace rvp::importers

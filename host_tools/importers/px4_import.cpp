@@ -436,7 +436,8 @@ const std::set<std::string>& px4_imported_topics() {
       "vehicle_air_data",       "vehicle_magnetometer",   "distance_sensor",
       "vehicle_local_position", "vehicle_attitude",       "vehicle_angular_velocity",
       "actuator_motors",        "actuator_outputs",       "actuator_servos",
-      "vehicle_status",         "navigator_mission_item", "mission_result"};
+      "vehicle_status",         "navigator_mission_item", "mission_result",
+      "home_position"};
   return topics;
 }
 

@@ -14,7 +14,8 @@
 //   actuator_motors control[0..3] (0..1), else actuator_outputs output[0..3] (PWM, normalised with
 //     PWM_MAIN_MINn/MAXn, PWM_MAIN_MIN/MAX, else 1000/2000) -> command; rover: throttle
 //     actuator_motors control[0], steering actuator_servos control[0] (PWM: outputs 3 and 1)
-//   parameters, vehicle_status, navigator_mission_item / mission_result -> events (px4_events.hpp)
+//   parameters, vehicle_status, navigator_mission_item / mission_result -> events (px4_events.hpp);
+//     home_position alt (AMSL) puts relative mission altitudes above the origin
 // The local NED origin: vehicle_local_position's reference (ref_lat/ref_lon/ref_alt, when
 // xy_global) so GPS and estimate share one frame, else the first 3-D GPS fix.
 // Every topic not in this list is named in warnings with its message count.

@@ -465,10 +465,139 @@ TEST(DataflashImport, MotorsAreNormalisedWithTheLogsPwmRangeElseDefaultsAndAWarn
   EXPECT_NEAR(a.command.motor[2], 0.75f, 1e-6);   // 1700
   EXPECT_NEAR(a.command.motor[3], 0.25f, 1e-6);   // 1300
   EXPECT_EQ(with.flight.ticks.front().command.motor[0], 0.0f);  // before the first RCOU
+  // Neither MOT_PWM_MIN/MAX nor RC3_MIN/MAX: ArduCopter would use RC3's range, its defaults are assumed.
   const ArdupilotImport without = import_ardupilot(small_log(false).bytes(), "wo.bin", {});
-  EXPECT_NEAR(without.flight.ticks.back().command.motor[2], 0.7f, 1e-6);  // 1700 in 1000..2000
+  EXPECT_NEAR(without.flight.ticks.back().command.motor[2], 0.75f, 1e-6);  // 1700 in 1100..1900
   const auto& ws = without.flight.warnings;
-  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) { return s.find("MOT_PWM") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) {
+    return s.find("MOT_PWM_MIN/MAX unset or no range") != std::string::npos &&
+           s.find("RC3_MIN/MAX not both in the log: the RC defaults 1100/1900 us assumed") != std::string::npos;
+  })) << ::testing::PrintToString(ws);
+}
+
+// ArduCopter's motor range (AP_MotorsMulticopter::get_pwm_output_min/max): MOT_PWM_MIN/MAX only
+// when both are set (> 0) and MAX > MIN, else both ends from the throttle channel's RCn_MIN/MAX,
+// n = RCMAP_THROTTLE. Outputs C1..C3 1900/1100/1500 tell the ranges apart.
+DataflashWriter pwm_log(const std::vector<std::pair<std::string, double>>& params) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  w.write(ids::kMsg, {uint64_t{0}, "ArduCopter V4.5.7"});
+  for (const auto& [name, value] : params) w.write(ids::kParm, {uint64_t{100}, name, value, 0.0});
+  for (int k = 0; k <= 40; ++k) {
+    w.write(ids::kImu, {uint64_t(1000000 + 2500 * k), 0, 0.0, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+    if (k == 20) {
+      std::vector<rvp::test::DfValue> rc = {uint64_t(1000000 + 2500 * k), 1900, 1100, 1500, 1500};
+      for (int c = 4; c < 14; ++c) rc.emplace_back(0);
+      w.write(ids::kRcou, rc);
+    }
+  }
+  return w;
+}
+
+TEST(DataflashImport, UnsetMotPwmRangeIsTheThrottleChannelsRcRange) {
+  const ArdupilotImport imp = import_ardupilot(
+      pwm_log({{"MOT_PWM_MIN", 0.0}, {"MOT_PWM_MAX", 0.0}, {"RCMAP_THROTTLE", 3.0}, {"RC3_MIN", 1100.0}, {"RC3_MAX", 1900.0}})
+          .bytes(),
+      "rc.bin", {});
+  const core::ActuatorCommand& c = imp.flight.ticks.back().command;
+  EXPECT_FLOAT_EQ(c.motor[0], 1.0f);  // 1900 = RC3_MAX: full thrust
+  EXPECT_FLOAT_EQ(c.motor[1], 0.0f);
+  EXPECT_FLOAT_EQ(c.motor[2], 0.5f);
+  for (const std::string& w : imp.flight.warnings) EXPECT_EQ(w.find("assumed"), std::string::npos) << w;
+}
+
+TEST(DataflashImport, OneInvalidMotPwmBoundTakesBothFromTheRcRange) {
+  // MOT_PWM_MIN alone is not used: 1500 is 450 of RC3's 800 us, not 400 of 1100..2000's 900.
+  const ArdupilotImport half = import_ardupilot(
+      pwm_log({{"MOT_PWM_MIN", 1100.0}, {"MOT_PWM_MAX", 0.0}, {"RC3_MIN", 1050.0}, {"RC3_MAX", 1850.0}}).bytes(), "h.bin", {});
+  EXPECT_FLOAT_EQ(half.flight.ticks.back().command.motor[2], 0.5625f);
+  EXPECT_FLOAT_EQ(half.flight.ticks.back().command.motor[0], 1.0f);
+  // MAX below MIN is no range either.
+  const ArdupilotImport inverted = import_ardupilot(
+      pwm_log({{"MOT_PWM_MIN", 1900.0}, {"MOT_PWM_MAX", 1100.0}, {"RC3_MIN", 1050.0}, {"RC3_MAX", 1850.0}}).bytes(), "i.bin", {});
+  EXPECT_FLOAT_EQ(inverted.flight.ticks.back().command.motor[2], 0.5625f);
+}
+
+TEST(DataflashImport, RcmapThrottlePicksTheRcChannelOfTheMotorRange) {
+  const ArdupilotImport imp = import_ardupilot(
+      pwm_log({{"RCMAP_THROTTLE", 2.0}, {"RC2_MIN", 1000.0}, {"RC2_MAX", 1800.0}, {"RC3_MIN", 1100.0}, {"RC3_MAX", 1900.0}})
+          .bytes(),
+      "map.bin", {});
+  const core::ActuatorCommand& c = imp.flight.ticks.back().command;
+  EXPECT_FLOAT_EQ(c.motor[2], 0.625f);  // 1500 in RC2's 1000..1800
+  EXPECT_FLOAT_EQ(c.motor[1], 0.125f);
+}
+
+// Old (TimeMS-era) GPS messages: TimeMS is the GPS time of week, the boot time is T (ms). The
+// messages without any time (old PARM, MODE) take the time of the GPS before them.
+TEST(DataflashImport, OldGpsIsTimedByItsBootTimeNotTheGpsTimeOfWeek) {
+  DataflashWriter w;
+  w.define(60, "MSG", "Z", "Message");
+  w.define(61, "IMU", "IffffffII", "TimeMS,GyrX,GyrY,GyrZ,AccX,AccY,AccZ,ErrG,ErrA");
+  w.define(62, "GPS", "BIHBcLLeeEefI", "Status,TimeMS,Week,NSats,HDop,Lat,Lng,RelAlt,Alt,Spd,GCrs,VZ,T");
+  w.define(63, "MODE", "Mh", "Mode,ThrCrs");
+  w.define(64, "PARM", "Nf", "Name,Value");
+  w.write(60, {"ArduCopter V3.2.1"});
+  for (int k = 0; k <= 100; ++k) {
+    const int t_ms = 1000 + 10 * k;
+    w.write(61, {t_ms, 0.0, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0});
+    if (k == 50) {
+      // Week 1769, 130040.903 s into it (~36 h): the boot time is 1.5 s.
+      w.write(62, {3, 130040903, 1769, 10, 1.2, -35.3547178, 149.1696673, 20.0, 605.5, 0.5, 90.0, 0.0, t_ms});
+      w.write(63, {5, 0});  // LOITER
+      w.write(64, {"WPNAV_SPEED", 800.0});
+    }
+  }
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "old.bin", {});
+  ASSERT_EQ(imp.streams.gps.size(), 1u);
+  EXPECT_EQ(imp.streams.gps[0].t_us, 1500000u);
+  ASSERT_EQ(imp.streams.mode.size(), 1u);
+  EXPECT_EQ(imp.streams.mode[0].t_us, 1500000u);
+  ASSERT_EQ(imp.streams.parm.size(), 1u);
+  EXPECT_EQ(imp.streams.parm[0].t_us, 1500000u);
+  const auto mode = std::find_if(imp.flight.events.begin(), imp.flight.events.end(),
+                                 [](const core::Event& e) { return e.kind == core::EventKind::kModeChange; });
+  ASSERT_NE(mode, imp.flight.events.end());
+  EXPECT_EQ(mode->t_us, 1500000u);
+  EXPECT_EQ(imp.flight.ticks.size(), 401u);  // 1..2 s: the GPS did not stretch the span
+  EXPECT_TRUE(imp.flight.ticks[200].frame.gps.fresh);
+}
+
+// Old RFND formats have no Dist/Stat (QCC: TimeUS,Dist1,Dist2): the distance is Dist1, and
+// without a status a reading is healthy only if it has a distance (0 is ArduPilot's "none").
+TEST(DataflashImport, OldRangefinderWithoutDistOrStatReadsDist1) {
+  DataflashWriter w = small_log(true);
+  w.define(ids::kRfnd, "RFND", "QCC", "TimeUS,Dist1,Dist2");
+  w.write(ids::kRfnd, {uint64_t{1200000}, 2.5, 0.0});
+  w.write(ids::kRfnd, {uint64_t{1500000}, 0.0, 3.0});
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "rfnd.bin", {});
+  ASSERT_EQ(imp.streams.range_m.size(), 2u);
+  EXPECT_FLOAT_EQ(imp.streams.range_m[0].value, 2.5f);
+  EXPECT_TRUE(imp.streams.range_m[0].healthy);
+  EXPECT_FLOAT_EQ(imp.streams.range_m[1].value, 0.0f);
+  EXPECT_FALSE(imp.streams.range_m[1].healthy);
+  const core::RangefinderSample& r = imp.flight.ticks[80].frame.range;  // 1.2 s
+  EXPECT_TRUE(r.fresh);
+  EXPECT_TRUE(r.healthy);
+  EXPECT_FLOAT_EQ(r.dist_m, 2.5f);
+  EXPECT_FALSE(imp.flight.ticks[200].frame.range.healthy);  // 1.5 s
+}
+
+// A message of a known type dropped because garbage follows it is no header of an undefined
+// type: the warning names what it is, the type and where it was.
+TEST(DataflashImport, AMessageDroppedBeforeGarbageIsNotCalledAnUnknownType) {
+  DataflashWriter w = small_log(true);
+  const size_t imu_at = w.bytes().size();
+  w.write(ids::kImu, {uint64_t{2002500}, 0, 0.1, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+  w.raw(std::vector<uint8_t>(100, 0xFF));
+  w.write(ids::kImu, {uint64_t{2005000}, 0, 0.1, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "g.bin", {});
+  const auto& ws = imp.flight.warnings;
+  for (const std::string& s : ws) EXPECT_EQ(s.find("no FMT defines"), std::string::npos) << s;
+  const std::string want = "1 messages right before garbage were skipped with it (the first: IMU at offset " +
+                           std::to_string(imu_at) + ")";
+  EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [&](const std::string& s) { return s.find(want) != std::string::npos; }))
+      << ::testing::PrintToString(ws);
 }
 
 TEST(DataflashImport, TicksSpanTheImuSamplesOnTheLoopGrid) {

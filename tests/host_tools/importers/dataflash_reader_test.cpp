@@ -124,6 +124,25 @@ TEST(DataflashReader, GarbageBetweenMessagesIsSkippedAndCounted) {
   EXPECT_EQ(c.stats.first_garbage_offset, garbage_at - seq_bytes);
 }
 
+// The message right before garbage has a FMT: it is skipped for what follows it, not for its type.
+TEST(DataflashReader, AMessageBeforeGarbageIsCountedApartFromUnknownTypes) {
+  DataflashWriter w = with_seq_type();
+  w.write(kSeq, {uint64_t{0}, 0});
+  const uint64_t torn_at = w.bytes().size();
+  w.write(kSeq, {uint64_t{1}, 1});
+  w.raw(std::vector<uint8_t>(40, 0x00));
+  w.write(kSeq, {uint64_t{2}, 2});
+  w.write(kSeq, {uint64_t{3}, 3});
+  w.raw(std::vector<uint8_t>(40, 0x00));
+  w.write(kSeq, {uint64_t{4}, 4});
+  const Collected c = read_seq(w.bytes());
+  EXPECT_EQ(c.seq, (std::vector<double>{0, 2, 4}));
+  EXPECT_EQ(c.stats.unknown_type_headers, 0u);
+  EXPECT_EQ(c.stats.messages_before_garbage, 2u);
+  EXPECT_EQ(c.stats.first_message_before_garbage_offset, torn_at);
+  EXPECT_EQ(c.stats.first_message_before_garbage_name, "SEQ");
+}
+
 TEST(DataflashReader, MessageOfATypeWithoutFmtIsSkippedAndCounted) {
   DataflashWriter w = with_seq_type();
   w.write(kSeq, {uint64_t{0}, 0});

@@ -426,6 +426,47 @@ TEST(Px4Import, AnItemAtTheLastSequenceNumberKeepsACount) {
   EXPECT_EQ(items[0].mission.count, 65535u);
 }
 
+// A relative mission altitude is above home; z_m is above the NED origin (vehicle_local_position
+// ref_alt, the EKF's reference), so home's height above it is added, as PX4's navigator does
+// (home_position alt is AMSL). Without home_position, nothing to add: said in a warning.
+UlogWriter relative_waypoint_log(bool with_home) {
+  UlogWriter w = imu_log();
+  w.format("vehicle_local_position:uint64_t timestamp;float x;float y;float z;float vx;float vy;float vz;"
+           "double ref_lat;double ref_lon;float ref_alt;bool xy_global;uint8_t[3] _padding0;");
+  w.format("home_position:uint64_t timestamp;double lat;double lon;float alt;float x;float y;float z;float yaw;"
+           "bool valid_alt;bool valid_hpos;bool valid_lpos;bool manual_home;uint8_t[4] _padding0;");
+  w.format("navigator_mission_item:uint64_t timestamp;uint16_t sequence_current;uint16_t nav_cmd;float latitude;"
+           "float longitude;float altitude;bool altitude_is_relative;uint8_t[3] _padding0;");
+  add_imu_samples(&w, 400, 400);
+  w.add_logged(0, 1, "vehicle_local_position");
+  w.add_logged(0, 2, "home_position");
+  w.add_logged(0, 3, "navigator_mission_item");
+  w.data(1, UlogPayload().u64(1000000).f32(0).f32(0).f32(0).f32(0).f32(0).f32(0).put<double>(47.397742)
+                .put<double>(8.545594).f32(480.0f).u8(1).zeros(3));
+  if (with_home) {
+    w.data(2, UlogPayload().u64(1050000).put<double>(47.397742).put<double>(8.545594).f32(483.0f).f32(0).f32(0)
+                  .f32(-3.0f).f32(0).u8(1).u8(1).u8(1).u8(0).zeros(4));
+  }
+  w.data(3, UlogPayload().u64(1100000).u16(0).u16(16).f32(47.397742f).f32(8.545594f).f32(20.0f).u8(1).zeros(3));
+  w.data(3, UlogPayload().u64(1200000).u16(1).u16(16).f32(47.397742f).f32(8.545594f).f32(530.0f).u8(0).zeros(3));
+  return w;
+}
+
+TEST(Px4Import, ARelativeMissionAltitudeIsMadeAboveTheOriginWithHomesAltitude) {
+  const ImportedFlight f = import_px4(parse_ulog(relative_waypoint_log(true).bytes, "home.ulg"), {});
+  const std::vector<Event> items = of_kinds(f.events, {EventKind::kMissionItem});
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_FLOAT_EQ(items[0].mission.z_m, 23.0f);  // 20 m above a home 3 m above the origin
+  EXPECT_FLOAT_EQ(items[1].mission.z_m, 50.0f);  // AMSL 530 over the origin's 480: no home in it
+  EXPECT_FALSE(has_warning(f, "home_position"));
+  const ImportedFlight without = import_px4(parse_ulog(relative_waypoint_log(false).bytes, "nohome.ulg"), {});
+  const std::vector<Event> as_before = of_kinds(without.events, {EventKind::kMissionItem});
+  ASSERT_EQ(as_before.size(), 2u);
+  EXPECT_FLOAT_EQ(as_before[0].mission.z_m, 20.0f);
+  EXPECT_TRUE(has_warning(without, "no home_position: relative mission altitudes are taken as above the origin"));
+  EXPECT_EQ(px4_imported_topics().count("home_position"), 1u);  // the CLI decodes only these
+}
+
 TEST(Px4Import, PwmOutputsAreNormalisedWithTheVehiclesRange) {
   for (const bool with_params : {true, false}) {
     UlogWriter w = imu_log();
