@@ -47,6 +47,7 @@ void OffloadServer::start(const Request& r) noexcept {
   ++stats_.requests;
   pending_valid_ = false;  // whatever was queued answered an older request
   job_ = Job::kIdle;
+  request_tag_ = r.tag;
   tag_ = r.tag;
   if (r.op == Op::kInfo) {
     pending_ = encode_info_reply(node_, r.tag, sector_count_);
@@ -75,7 +76,9 @@ void OffloadServer::start(const Request& r) noexcept {
 
 void OffloadServer::fail(Op op, Status s) noexcept {
   job_ = Job::kIdle;
-  pending_ = encode_error(node_, tag_, op, s);
+  // The request's tag (OFFLOAD.md §4), not tag_: a READ burst has advanced that to the failing
+  // sector's data tag, which the host does not match against the request it is waiting on.
+  pending_ = encode_error(node_, request_tag_, op, s);
   pending_valid_ = true;
 }
 
@@ -120,7 +123,7 @@ bool OffloadServer::digest_step() noexcept {
   }
   if (remaining_ == 0) {
     job_ = Job::kIdle;
-    pending_ = encode_digest_reply(node_, tag_, crc32_final(crc_state_));
+    pending_ = encode_digest_reply(node_, request_tag_, crc32_final(crc_state_));
     pending_valid_ = true;
   }
   return true;

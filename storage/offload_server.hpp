@@ -61,6 +61,7 @@ class OffloadServer {
   uint32_t sector_count_;
 
   Job job_ = Job::kIdle;
+  uint8_t request_tag_ = 0; // the request being served: control replies (ERROR, DIGEST) carry it
   uint8_t tag_ = 0;         // READ: the tag of sector_ (the request's tag + its place in the burst)
   uint32_t sector_ = 0;     // READ: the sector being sent; DIGEST: the next to read
   uint32_t remaining_ = 0;  // READ: sectors left in the burst, this one included; DIGEST: to read

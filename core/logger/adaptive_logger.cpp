@@ -117,10 +117,12 @@ void AdaptiveLogger::log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noex
   // The IMU as its mean since the last logged record (imu_interval_mean.hpp): the integral the
   // estimator saw, not one reading of the interval.
   imu_mean_.write_mean(full.gyro_body_radps, full.accel_body_mps2);
-  fresh_since_raw_ = RawSensorsParts{};
+  // A slow sensor stays "new since the last logged record" until a record carrying it reaches
+  // the ring: one refused while the writer stalls must not take the reading's freshness with it.
   if (pb::encoded_size(full, pb::Form::kLogRecord) <= kSlotBytes) {
     if (encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, full)) {
       imu_mean_.restart();
+      fresh_since_raw_ = RawSensorsParts{};
     }
     return;
   }
@@ -135,6 +137,14 @@ void AdaptiveLogger::log_raw_sensors(uint64_t t_us, const SensorFrame& raw) noex
   const bool pushed_b = encode_and_push(Lane::kBulk, pb::RecordKind::kRawSensors, t_us, b);
   if (pushed_a || pushed_b) {  // both halves carry the same IMU mean
     imu_mean_.restart();
+  }
+  if (pushed_a) {
+    fresh_since_raw_.gps = false;
+    fresh_since_raw_.baro = false;
+  }
+  if (pushed_b) {
+    fresh_since_raw_.mag = false;
+    fresh_since_raw_.range = false;
   }
 }
 

@@ -53,7 +53,7 @@
 // Complexity: tick() O(1): one model derivative, 12 divisions, <= 3 record encodes of <= 112 B
 // (about 2x the bytes for the measuring pass) and memcpy into the ring. Worst-case tick cost and
 // RAM (measured, see `rvplayer eval log-size` / tests): host x86-64 median ~1-3 us per tick at
-// alpha = 1 (all three records); RAM: sizeof(AdaptiveLogger) <= 640 B (static_assert in the .cpp)
+// alpha = 1 (all three records); RAM: sizeof(AdaptiveLogger) <= 672 B (static_assert in the .cpp)
 // plus the LoggerRing (13 056 B on x86-64/A7, 12 016 B on the M4: no cache-line padding there,
 // spsc_ring.hpp); the M4 logger total with writer, store and its 4-sector buffer is measured in
 // platform/stm32/firmware/README.md (16 KiB budget); stack < 400 B.

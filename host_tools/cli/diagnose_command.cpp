@@ -13,7 +13,7 @@ namespace rvp::cli {
 namespace {
 
 void diagnose_help(std::ostream& out) {
-  out << "usage: rvplayer diagnose LOG --model FILE --out DIR [--scenario FILE] [--accident FILE]\n"
+  out << "usage: rvplayer diagnose LOG --model FILE --out DIR [--scenario FILE] [--accident FILE] [--boot ID]\n"
          "                       [--threads N] [--seed N] [--max-replays N]\n\n"
          "Finds the root cause of the accident recorded in LOG (onboard.rvlog of `rvplayer fly --model`):\n"
          "replays the mission; if the vanilla replay reproduces the accident, searches (NSGA-II) for the\n"
@@ -30,6 +30,8 @@ void diagnose_help(std::ostream& out) {
          "  --model FILE     the identified model the vehicle ran (`rvplayer sysid`)\n"
          "  --scenario FILE  accident definition, planned mission and obstacle map of the site\n"
          "  --accident FILE  accident.json (default: accident.json next to LOG, if present)\n"
+         "  --boot ID        the power-up to read when the card holds several (`rvplayer log stats`\n"
+         "                   lists them; default: the last that armed)\n"
          "  --threads N      parallel replays (default 2)\n"
          "  --seed N         search seed (default 1)\n"
          "  --max-replays N  replay budget of the what-if search (default 300)\n\n"
@@ -40,6 +42,7 @@ void diagnose_help(std::ostream& out) {
 
 int diagnose_run(const std::vector<std::string>& args) {
   std::string log_path, model_path, out_dir, scenario_path, accident_path;
+  rvp::logfile::LoadOptions load;
   rvp::forensics::DiagnosisOptions opt;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -51,6 +54,7 @@ int diagnose_run(const std::vector<std::string>& args) {
     else if (a == "--out") out_dir = value();
     else if (a == "--scenario") scenario_path = value();
     else if (a == "--accident") accident_path = value();
+    else if (a == "--boot") load = parse_boot_option(a, value());
     else if (a == "--threads") opt.threads = static_cast<unsigned>(parse_int(a, value()));
     else if (a == "--seed") opt.seed = parse_u64(a, value());
     else if (a == "--max-replays") opt.max_replays = static_cast<size_t>(parse_int(a, value()));
@@ -63,7 +67,7 @@ int diagnose_run(const std::vector<std::string>& args) {
   if (out_dir.empty()) throw UsageError{"missing --out DIR"};
   rvp::replay::ReplayInput in;
   try {
-    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path});
+    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path, load}, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "rvplayer diagnose: " << e.what() << "\n";
     return kExitFailure;

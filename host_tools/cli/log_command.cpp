@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "host_tools/cli/command.hpp"
+#include "host_tools/cli/log_input_loading.hpp"
 #include "host_tools/cli/log_size_bench.hpp"
 #include "host_tools/logfile/log_file.hpp"
 
@@ -17,8 +18,8 @@ namespace rvp::cli {
 namespace {
 
 void log_help(std::ostream& out) {
-  out << "usage: rvplayer log dump LOG [--json]\n"
-         "       rvplayer log stats LOG\n"
+  out << "usage: rvplayer log dump LOG [--json] [--boot ID]\n"
+         "       rvplayer log stats LOG [--boot ID]\n"
          "       rvplayer log size-bench --model FILE [--runs N] [--wind MPS]... SCENARIO...\n\n"
          "Reads an on-board log (onboard.rvlog, written by `rvplayer fly --model` or a firmware\n"
          "image) through the store's crash recovery (storage/SPEC.md) and libprotobuf (proto/log.proto).\n"
@@ -26,7 +27,9 @@ void log_help(std::ostream& out) {
          "              (--json: {\"t_us\":..,\"kind\":..,\"record\":{..}})\n"
          "  stats       records and bytes per kind, rate over time, gaps, the longest time without a\n"
          "              record (a hole a replay would tick through), alpha histogram, sectors\n"
-         "              rejected by recovery\n"
+         "              rejected by recovery, and the card's power-ups if it holds several\n"
+         "  --boot ID   the power-up to read: a card keeps appending across power cycles, each with\n"
+         "              its own boot id and a clock from 0 (default: the last that armed)\n"
          "  size-bench  flies each SCENARIO with the on-board logger (calm unless --wind, which\n"
          "              overrides the steady wind speed, m/s, ArduPilot SIM_WIND_SPD; repeatable) and\n"
          "              prints bytes per flight-hour and the reduction vs. naive full-rate logging of\n"
@@ -48,6 +51,7 @@ std::string json_of(const google::protobuf::Message& m) {
 }
 
 void print_recovery(const rvp::logfile::LogFile& log, std::ostream& out) {
+  print_power_ups(log, out);
   const auto& s = log.stats;
   out << "# " << log.path << ": " << s.records << " records in " << s.sectors_read << " sectors";
   if (s.sectors_skipped != 0) out << ", " << s.sectors_skipped << " corrupt or stale sectors rejected";
@@ -55,8 +59,8 @@ void print_recovery(const rvp::logfile::LogFile& log, std::ostream& out) {
   out << "\n";
 }
 
-int dump(const std::string& path, bool json) {
-  const rvp::logfile::LogFile log = rvp::logfile::load_log(path);
+int dump(const std::string& path, bool json, const rvp::logfile::LoadOptions& load) {
+  const rvp::logfile::LogFile log = rvp::logfile::load_log(path, load);
   std::vector<const rvp::logfile::LogEntry*> in_order;
   for (const auto& e : log.records) in_order.push_back(&e);
   std::sort(in_order.begin(), in_order.end(), [](auto* a, auto* b) { return a->index < b->index; });
@@ -74,8 +78,8 @@ int dump(const std::string& path, bool json) {
   return log.stats.sectors_skipped != 0 || log.stats.undecodable != 0 ? kExitFailure : kExitOk;
 }
 
-int stats(const std::string& path) {
-  const rvp::logfile::LogFile log = rvp::logfile::load_log(path);
+int stats(const std::string& path, const rvp::logfile::LoadOptions& load) {
+  const rvp::logfile::LogFile log = rvp::logfile::load_log(path, load);
   print_recovery(log, std::cout);
   std::map<std::string, std::pair<uint64_t, uint64_t>> per_kind;  // count, bytes (with length prefix)
   uint64_t total_bytes = 0;
@@ -136,15 +140,20 @@ int log_run(const std::vector<std::string>& args) {
   if (sub != "dump" && sub != "stats") throw UsageError{"unknown subcommand '" + sub + "' (dump, stats, size-bench)"};
   std::string path;
   bool json = false;
+  rvp::logfile::LoadOptions load;
   for (size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--json" && sub == "dump") json = true;
+    else if (args[i] == "--boot") {
+      if (i + 1 >= args.size()) throw UsageError{"--boot needs a value"};
+      load = parse_boot_option("--boot", args[++i]);
+    }
     else if (!args[i].empty() && args[i][0] == '-') throw UsageError{"unknown option '" + args[i] + "'"};
     else if (path.empty()) path = args[i];
     else throw UsageError{"only one LOG, got a second: '" + args[i] + "'"};
   }
   if (path.empty()) throw UsageError{"missing LOG (an onboard.rvlog file)"};
   try {
-    return sub == "dump" ? dump(path, json) : stats(path);
+    return sub == "dump" ? dump(path, json, load) : stats(path, load);
   } catch (const rvp::logfile::LogFileError& e) {
     std::cerr << "rvplayer log " << sub << ": " << e.what() << "\n";
     return kExitFailure;

@@ -3,16 +3,27 @@
 // accident.json (given, or LOG's directory's accident.json if there is one). Host only.
 // Throws std::exception (invalid_argument / runtime_error) on a bad log, model, scenario or JSON.
 #pragma once
+#include <ostream>
 #include <string>
 
+#include "host_tools/logfile/log_file.hpp"
 #include "host_tools/replay/replay_input.hpp"
 
 namespace rvp::cli {
 
 struct LogInputPaths {
   std::string log, model, scenario, accident;  // scenario and accident may be empty
+  rvp::logfile::LoadOptions load;              // which power-up of the card (--boot)
 };
 
-rvp::replay::ReplayInput load_log_replay_input(const LogInputPaths& paths);
+// When the card holds more than one power-up, says on `note` which one is replayed and how to
+// pick another (nothing otherwise).
+rvp::replay::ReplayInput load_log_replay_input(const LogInputPaths& paths, std::ostream& note);
+
+// "--boot ID": the power-up to read (rvplayer log / replay / diagnose). Throws UsageError.
+rvp::logfile::LoadOptions parse_boot_option(const std::string& option, const std::string& value);
+
+// One line per power-up when the card holds more than one, and which one was read.
+void print_power_ups(const rvp::logfile::LogFile& log, std::ostream& out);
 
 }  // namespace rvp::cli

@@ -13,7 +13,7 @@ namespace rvp::cli {
 namespace {
 
 void replay_help(std::ostream& out) {
-  out << "usage: rvplayer replay LOG --model FILE --out DIR [--scenario FILE] [--accident FILE]\n"
+  out << "usage: rvplayer replay LOG --model FILE --out DIR [--scenario FILE] [--accident FILE] [--boot ID]\n"
          "                     [--disable-event N]... [--no-disturbance] [--sensor NAME=SRC,...]\n"
          "                     [--set-threshold NAME=VALUE]... [--sync-every K | --no-sync]\n"
          "                     [--sync-source recorded|correction]\n"
@@ -34,6 +34,8 @@ void replay_help(std::ostream& out) {
          "                          investigator's knowledge of the site); default: crash only, no map\n"
          "  --accident FILE         the recorded accident (accident.json); default: LOG's directory's\n"
          "                          accident.json if there is one\n"
+         "  --boot ID               the power-up to read when the card holds several (`rvplayer log\n"
+         "                          stats` lists them; default: the last that armed)\n"
          "  --disable-event N       skip replay event N (see --list-events); repeatable\n"
          "  --no-disturbance        do not re-apply the recorded disturbances\n"
          "  --sensor SPEC           per-sensor source, e.g. gps=recorded,imu=off (sensors imu gps baro\n"
@@ -68,6 +70,7 @@ std::pair<std::string, float> parse_threshold(const std::string& v) {
 
 int replay_run(const std::vector<std::string>& args) {
   std::string log_path, model_path, out_dir, scenario_path, accident_path;
+  rvp::logfile::LoadOptions load;
   bool list = false;
   rvp::replay::ReplayPolicy policy;
   rvp::replay::ReplayOptions options;
@@ -81,6 +84,7 @@ int replay_run(const std::vector<std::string>& args) {
     else if (a == "--out") out_dir = value();
     else if (a == "--scenario") scenario_path = value();
     else if (a == "--accident") accident_path = value();
+    else if (a == "--boot") load = parse_boot_option(a, value());
     else if (a == "--disable-event") policy.disabled_events.insert(parse_int(a, value()));
     else if (a == "--no-disturbance") policy.disturbances = false;
     else if (a == "--sensor") {
@@ -119,7 +123,7 @@ int replay_run(const std::vector<std::string>& args) {
 
   rvp::replay::ReplayInput in;
   try {
-    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path});
+    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path, load}, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "rvplayer replay: " << e.what() << "\nnothing written\n";
     return kExitFailure;

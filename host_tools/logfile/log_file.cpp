@@ -35,7 +35,32 @@ const char* record_kind_name(const rvp::proto::LogRecord& r) {
   return "none";
 }
 
-LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& name) {
+namespace {
+
+bool is_arming(const rvp::proto::LogRecord& r) {
+  return r.has_event() && r.event().has_arm() && r.event().arm().armed();
+}
+
+// LoadOptions' boot, else the last power-up that armed, else the last (log_file.hpp).
+uint32_t select_boot(const std::vector<PowerUp>& ups, const LoadOptions& opt, const std::string& name) {
+  if (opt.pick_boot) {
+    for (const PowerUp& u : ups) {
+      if (u.boot_id == opt.boot_id) return u.boot_id;
+    }
+    std::string have;
+    for (const PowerUp& u : ups) have += (have.empty() ? "" : ", ") + std::to_string(u.boot_id);
+    throw LogFileError(name + ": no power-up with boot id " + std::to_string(opt.boot_id) + " (the card has " +
+                       (have.empty() ? std::string("none") : have) + ")");
+  }
+  for (auto it = ups.rbegin(); it != ups.rend(); ++it) {
+    if (it->armed) return it->boot_id;
+  }
+  return ups.empty() ? 0 : ups.back().boot_id;
+}
+
+}  // namespace
+
+LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& name, const LoadOptions& opt) {
   LogFile log;
   log.path = name;
   log.stats.file_bytes = image.size();
@@ -45,13 +70,14 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
   if (dev.sector_count() == 0 || reader.open() != rvp::Status::kOk) {
     throw LogFileError(name + ": not a log (no valid log sector found)");
   }
-  bool have_boot = false;
   rvp::storage::RecordView v{};
   rvp::Status st;
   uint64_t index = 0;
+  std::vector<LogEntry> all;
   while ((st = reader.next(&v)) == rvp::Status::kOk) {
     LogEntry e;
     e.index = index++;
+    e.boot_id = v.boot_id;
     e.encoded_bytes = v.len;
     if (!e.record.ParseFromArray(v.data, static_cast<int>(v.len)) ||
         e.record.record_case() == rvp::proto::LogRecord::RECORD_NOT_SET) {
@@ -59,12 +85,16 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
       continue;
     }
     e.t_us = record_time_us(e.record);
-    if (e.record.has_boot()) {
-      ++log.stats.boots;
-      if (!have_boot) log.boot = e.record.boot();
-      have_boot = true;
+    if (e.record.has_boot()) ++log.stats.boots;
+    if (log.power_ups.empty() || log.power_ups.back().boot_id != e.boot_id) {
+      log.power_ups.push_back(PowerUp{e.boot_id, 0, e.t_us, e.t_us, false});
     }
-    log.records.push_back(std::move(e));
+    PowerUp& u = log.power_ups.back();
+    ++u.records;
+    u.t_first_us = std::min(u.t_first_us, e.t_us);
+    u.t_last_us = std::max(u.t_last_us, e.t_us);
+    u.armed = u.armed || is_arming(e.record);
+    all.push_back(std::move(e));
   }
   if (st != rvp::Status::kNotFound) {
     throw LogFileError(name + ": read error " + rvp::to_string(st));
@@ -74,17 +104,27 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
   log.stats.sectors_skipped = d.sectors_skipped;
   log.stats.records = index;
   if (d.sectors_read == 0) throw LogFileError(name + ": not a log (no valid log sector found)");
+  log.boot_id = select_boot(log.power_ups, opt, name);
+  bool have_boot = false;
+  for (LogEntry& e : all) {
+    if (e.boot_id != log.boot_id) continue;
+    if (e.record.has_boot() && !have_boot) {
+      log.boot = e.record.boot();
+      have_boot = true;
+    }
+    log.records.push_back(std::move(e));
+  }
   std::stable_sort(log.records.begin(), log.records.end(),
                    [](const LogEntry& a, const LogEntry& b) { return a.t_us < b.t_us; });
   return log;
 }
 
-LogFile load_log(const std::string& path) {
+LogFile load_log(const std::string& path, const LoadOptions& opt) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LogFileError(path + ": cannot open");
   std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw LogFileError(path + ": read failed");
-  return decode_log_image(bytes, path);
+  return decode_log_image(bytes, path, opt);
 }
 
 LogSilence longest_silence(const LogFile& log) {

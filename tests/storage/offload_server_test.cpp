@@ -212,6 +212,55 @@ TEST(OffloadServer, InfoDigestAndErrors) {
   EXPECT_EQ(rp.tag, 6);
 }
 
+// A card whose read of one sector fails (a worn block), the others as a RamBlockDevice.
+class OneBadSector final : public hal::BlockDevice {
+ public:
+  OneBadSector(RamBlockDevice& inner, uint32_t bad) : inner_(inner), bad_(bad) {}
+  uint32_t sector_count() const noexcept override { return inner_.sector_count(); }
+  uint32_t preferred_write_sectors() const noexcept override { return inner_.preferred_write_sectors(); }
+  Status read(uint32_t first, uint8_t* dst, uint32_t count) noexcept override {
+    if (first <= bad_ && bad_ < first + count) return Status::kIoError;
+    return inner_.read(first, dst, count);
+  }
+  Status write(uint32_t first, const uint8_t* src, uint32_t count) noexcept override {
+    return inner_.write(first, src, count);
+  }
+  Status sync() noexcept override { return inner_.sync(); }
+
+ private:
+  RamBlockDevice& inner_;
+  uint32_t bad_;
+};
+
+TEST(OffloadServer, AReadFailingMidBurstIsAnsweredWithTheRequestsTag) {
+  // The host matches an ERROR to the request it waits on by its tag (OFFLOAD.md §4): sector 5,
+  // the third of a burst from 3 tagged 40, fails; the ERROR must say 40, not 42 (that sector's
+  // data tag), or the host would ignore it and only learn of the failure after its timeout.
+  std::vector<uint8_t> image = patterned_image(10);
+  RamBlockDevice ram(image.data(), 10);
+  OneBadSector medium(ram, 5);
+  test::SimCanBus bus;
+  test::SimCanBus::Port& vehicle = bus.add_port(3, 8);
+  test::SimCanBus::Port& host = bus.add_port(3, 100000);
+  OffloadServer server(&medium, &vehicle, 2, 10);
+  ASSERT_EQ(host.send(encode_read_request(2, 40, 3, 4)), Status::kOk);
+  for (int i = 0; i < 400; ++i) {
+    server.poll();
+    bus.step(4);
+  }
+  std::vector<hal::CanFrame> got;
+  hal::CanFrame f;
+  while (host.receive(&f)) got.push_back(f);
+  ASSERT_EQ(got.size(), 2 * (kDataFramesPerSector + 1) + 1) << "sectors 3 and 4, then the ERROR";
+  Reply rp;
+  ASSERT_TRUE(decode_reply(got.back(), 2, &rp));
+  EXPECT_EQ(rp.op, Op::kError);
+  EXPECT_EQ(rp.failed_op, Op::kRead);
+  EXPECT_EQ(rp.status, Status::kIoError);
+  EXPECT_EQ(rp.tag, 40);
+  EXPECT_EQ(server.stats().read_errors, 1u);
+}
+
 TEST(OffloadServer, AReadCanStartLateInItsFirstSector) {
   Rig r(3);
   ASSERT_EQ(r.host.send(encode_read_request(2, 7, 1, 2, 80)), Status::kOk);

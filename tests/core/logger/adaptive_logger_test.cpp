@@ -252,6 +252,58 @@ TEST(AdaptiveLogger, ARefusedDisturbanceSampleIsNotHeld) {
   EXPECT_GE(count(out, kDist), 1u) << "no sample right after the stall";
 }
 
+// Payload bytes of the RawSensors record the logger writes on the tick at `t`, or 0.
+uint16_t raw_bytes_on(LoggerRing& ring, uint64_t t_us) {
+  RingRecord r;
+  uint16_t n = 0;
+  while (ring.try_pop(r)) {
+    if (r.lane != Lane::kGap && r.kind == kRaw && r.t_us == t_us) n = r.size_bytes;
+  }
+  return n;
+}
+
+TEST(AdaptiveLogger, ASlowSensorReadingRefusedByAFullRingGoesWithTheNextRecord) {
+  // The GPS and baro are fresh on tick 0 of every 40 (frame_at), neither on tick 1. Unstalled,
+  // tick 0's record carries them and tick 1's does not; when the writer stalls on tick 0 the
+  // readings are still new to the log, so tick 1's record must carry them.
+  const LoggerModel m = rvp::test::synthetic_quad_model();
+  AdaptiveLoggerConfig cfg;
+  cfg.alpha_min = 1.0f;  // a disturbance + raw-sensor sample every tick
+  auto run = [&](bool stall_tick0, uint16_t* tick0_bytes, uint16_t* tick1_bytes) {
+    LoggerRing ring;
+    AdaptiveLogger logger(ring, m, cfg);
+    ModelTrajectory v(m, 400);
+    for (uint32_t t = 0; t < 40; ++t) {  // to the tick before the next GPS reading
+      logger.tick(v.t_us(), frame_at(v.t_us()), v.state(), v.command());
+      v.advance();
+      (void)raw_bytes_on(ring, 0);  // drain
+    }
+    const uint8_t filler[4] = {0, 0, 0, 0};
+    if (stall_tick0) {
+      while (ring.try_push(Lane::kBulk, kRaw, 0, filler, sizeof filler)) {
+      }
+    }
+    const uint64_t t0 = v.t_us();
+    ASSERT_TRUE(frame_at(t0).gps.fresh && frame_at(t0).baro.fresh);
+    logger.tick(t0, frame_at(t0), v.state(), v.command());
+    v.advance();
+    *tick0_bytes = raw_bytes_on(ring, t0);
+    const uint64_t t1 = v.t_us();
+    ASSERT_FALSE(frame_at(t1).gps.fresh || frame_at(t1).baro.fresh);
+    logger.tick(t1, frame_at(t1), v.state(), v.command());
+    *tick1_bytes = raw_bytes_on(ring, t1);
+    if (stall_tick0) {
+      EXPECT_GE(logger.diagnostics().refused[kRaw], 1u);
+    }
+  };
+  uint16_t with_gps = 0, without_gps = 0, stalled0 = 0, after_stall = 0;
+  run(false, &with_gps, &without_gps);
+  ASSERT_GT(with_gps, without_gps) << "tick 0's record carries GPS + baro";
+  run(true, &stalled0, &after_stall);
+  EXPECT_EQ(stalled0, 0u) << "refused";
+  EXPECT_EQ(after_stall, with_gps) << "the refused GPS + baro readings are in the next record";
+}
+
 TEST(AdaptiveLogger, EveryEventReachesTheLogWhileTheLowerLanesAreSaturated) {
   LoggerRing ring;
   const LoggerModel m = rvp::test::synthetic_quad_model();
