@@ -106,7 +106,7 @@ class ReplayRun {
         dt_s_(1.0f / static_cast<float>(in.boot.loop_rate_hz)),
         initial_(in.states.empty() ? rvp::core::VehicleState{} : in.states.front().state),
         vehicle_(in, initial_),
-        synth_(in.synth, in.boot.loop_rate_hz, initial_.pos_ned_m[2]),
+        synth_(in.synth, in.boot.loop_rate_hz),
         ap_(rvp::fieldsim::make_autopilot_port(in.boot.vehicle)),
         path_(in.accident.planned_mission),
         detector_(in.accident.definition, path_, static_cast<double>(in.boot.loop_rate_hz)),

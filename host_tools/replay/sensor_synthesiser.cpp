@@ -22,8 +22,8 @@ void dcm_from_euler(const float e[3], float m[3][3]) {
   m[2][2] = cr * cp;
 }
 
-SensorSynthesiser::SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz, float ground_d_m)
-    : cfg_(config), loop_hz_(loop_rate_hz), ground_d_m_(ground_d_m) {
+SensorSynthesiser::SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz)
+    : cfg_(config), loop_hz_(loop_rate_hz) {
   history_.assign(std::max<size_t>(1, loop_rate_hz), PosVel{});  // up to 1 s of delay
   set_gps_delay_s(0.15f);
   held_.gps.has_fix = true;
@@ -99,12 +99,19 @@ rvp::core::SensorFrame SensorSynthesiser::synthesise(uint64_t tick, uint64_t t_u
     f.mag.fresh = true;
   }
   if (cfg_.has_rangefinder && due(tick, cfg_.range_rate_hz)) {
-    const float height_m = ground_d_m_ - s.pos_ned_m[2];
+    constexpr float kGroundD_m = 0.0f;       // the estimator's ground plane (header)
+    constexpr float kMinCosTilt = 0.5f;      // beyond 60 deg the beam misses (field simulator)
+    const float height_m = kGroundD_m - s.pos_ned_m[2];
     const float cos_tilt = r[2][2];
-    const float d = cos_tilt > 0.1f ? height_m / cos_tilt : cfg_.range_max_m;
     f.range.fresh = true;
-    f.range.healthy = d >= 0.05f && d <= cfg_.range_max_m;
-    f.range.dist_m = std::clamp(d, 0.0f, cfg_.range_max_m);
+    if (cos_tilt > kMinCosTilt) {
+      const float d = height_m / cos_tilt;
+      f.range.healthy = d >= 0.05f && d <= cfg_.range_max_m;
+      f.range.dist_m = std::clamp(d, 0.0f, cfg_.range_max_m);
+    } else {
+      f.range.healthy = false;
+      f.range.dist_m = cfg_.range_max_m;
+    }
   }
   held_ = f;
   return f;

@@ -5,7 +5,13 @@
 //   GPS at gps_rate_hz: position and velocity delayed by the autopilot's GPS_DELAY_MS (the
 //   estimator compensates that latency, so undelayed GPS would bias it during manoeuvres);
 //   baro: altitude above the origin; mag: earth field rotated into the body; rangefinder:
-//   height above the ground along body z (quad only), unhealthy beyond range_max_m.
+//   height above the ground along body z (quad only), unhealthy beyond range_max_m or tilted
+//   beyond 60 deg (the field simulator's sensor). The ground is the plane D = 0, the one the
+//   estimator's rangefinder fusion assumes (core/control/estimator.cpp: flat ground at home
+//   altitude) — not the height the vehicle rested at, which is the rangefinder's own reading
+//   above that plane (0.10-0.16 m on the quad): measured from there, every reading was short by
+//   it, and the replayed estimator, believing itself lower, climbed (0.03-0.06 m/s mean vertical
+//   velocity against the log in every quad mission).
 // The compass and accelerometer carry the offsets the vehicle's calibration parameters name
 // (COMPASS_OFS_*, INS_ACCOFFS_*: set_param): the replayed vehicle's sensors are taken to be as
 // its calibration found them, so the autopilot's correction leaves the ideal readings.
@@ -23,7 +29,7 @@ namespace rvp::replay {
 
 class SensorSynthesiser {
  public:
-  SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz, float ground_d_m);
+  SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz);
 
   void set_gps_delay_s(float delay_s);
   // A parameter set the autopilot accepted: GPS_DELAY_MS and the sensor calibration shape the
@@ -44,7 +50,6 @@ class SensorSynthesiser {
 
   SynthConfig cfg_;
   uint32_t loop_hz_;
-  float ground_d_m_;
   std::vector<PosVel> history_;  // ring, one entry per tick
   size_t delay_ticks_ = 0;
   float mag_offset_ga_[3] = {0.0f, 0.0f, 0.0f};      // in the raw reading (= -COMPASS_OFS)

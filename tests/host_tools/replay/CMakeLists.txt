@@ -1,6 +1,7 @@
 # tests for host_tools/replay (host only).
 rvp_add_gtest(host_tools_replay_test
   SOURCES replay_policy_test.cpp replayer_test.cpp replay_executor_test.cpp accident_json_test.cpp
+          sensor_synthesiser_test.cpp
           recorded_sensors_test.cpp whatif_semantics_test.cpp log_replay_input_test.cpp
   LIBS rvp_replay HOST_ONLY)
 # End to end (field simulator + on-board logger + sysid + replay): a few seconds.

@@ -1,0 +1,48 @@
+// SensorSynthesiser: what the replayed vehicle's rangefinder reads. The estimator fuses it as
+// height above the plane D = 0 (core/control/estimator.cpp), so that is the plane it measures to.
+#include "host_tools/replay/sensor_synthesiser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rvp::replay {
+namespace {
+
+// The rangefinder reading of a vehicle held at `s` (20 Hz at 400 Hz: due again on tick 20).
+rvp::core::SensorFrame range_reading(const rvp::core::VehicleState& s) {
+  SensorSynthesiser synth(SynthConfig{}, 400);
+  const float accel[3] = {0.0f, 0.0f, 0.0f};
+  rvp::core::SensorFrame f{};
+  for (uint64_t tick = 0; tick <= 20; ++tick) f = synth.synthesise(tick, tick * 2500u, s, accel);
+  EXPECT_TRUE(f.range.fresh);
+  return f;
+}
+
+TEST(SensorSynthesiser, RangefinderAtRestReadsTheHeightAboveThePlaneTheEstimatorAssumes) {
+  // Resting on its legs, the quad's estimate sits 0.13 m above D = 0: a real rangefinder reads
+  // 0.13 m there, and so must the replayed one (it read 0 when measured from the rest height).
+  rvp::core::VehicleState rest{};
+  rest.pos_ned_m[2] = -0.13f;
+  const rvp::core::SensorFrame f = range_reading(rest);
+  EXPECT_TRUE(f.range.healthy);
+  EXPECT_NEAR(f.range.dist_m, 0.13f, 1e-6f);
+  rvp::core::VehicleState up = rest;
+  up.pos_ned_m[2] = -4.0f;
+  EXPECT_NEAR(range_reading(up).range.dist_m, 4.0f, 1e-5f);
+}
+
+TEST(SensorSynthesiser, RangefinderTiltedBeyondSixtyDegreesHasNoReading) {
+  rvp::core::VehicleState s{};
+  s.pos_ned_m[2] = -2.0f;
+  s.euler_rad[0] = 0.9f;  // 51.6 deg: the beam still hits, slant range h / cos
+  rvp::core::SensorFrame f = range_reading(s);
+  EXPECT_TRUE(f.range.healthy);
+  EXPECT_NEAR(f.range.dist_m, 2.0f / std::cos(0.9f), 1e-4f);
+  s.euler_rad[0] = 1.1f;  // 63 deg
+  f = range_reading(s);
+  EXPECT_FALSE(f.range.healthy);
+}
+
+}  // namespace
+}  // namespace rvp::replay
