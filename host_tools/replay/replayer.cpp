@@ -179,6 +179,21 @@ void ReplayRun::schedule_events() {
 }
 
 void ReplayRun::start() {
+  // The sensors' physics: offsets and latency as the calibration in effect at the first arming
+  // found them (COMPASS_OFS_*, INS_ACCOFFS_*, GPS_DELAY_MS; SensorSynthesiser::set_param), from
+  // the recorded events whatever the policy. A later or disabled calibration set changes what the
+  // autopilot believes, not the sensor: had the synthesiser followed it, the autopilot's
+  // correction would cancel it, and a tampered COMPASS_OFS_Y that flew the vehicle 49 m off its
+  // track replayed as harmless.
+  uint64_t t_arm_us = UINT64_MAX;
+  for (const ReplayEvent& e : in_.events) {
+    if (e.kind == ReplayEventKind::kArm && e.value > 0.5f) t_arm_us = std::min(t_arm_us, e.t_us);
+  }
+  for (const Scheduled& s : schedule_) {
+    if (s.index >= 0 && s.event->kind == ReplayEventKind::kParamSet && s.event->t_us <= t_arm_us) {
+      synth_.set_param(s.event->name, s.event->value);
+    }
+  }
   for (const auto& [name, value] : p_.thresholds) {
     const rvp::Status st = ap_->set_param(name, value, 0);
     out_.events.push_back({0, -1, "threshold " + name,
@@ -209,8 +224,7 @@ void ReplayRun::apply(const Scheduled& s, uint64_t t_us) {
         out_.events.push_back(a);
         return;
       }
-      st = ap_->set_param(e.name, e.value, t_us);
-      if (st == rvp::Status::kOk) synth_.set_param(e.name, e.value);
+      st = ap_->set_param(e.name, e.value, t_us);  // the sensors stay as start() made them
       break;
     case ReplayEventKind::kModeChange: st = ap_->set_mode(e.name, t_us); break;
     case ReplayEventKind::kArm: st = ap_->arm(e.value > 0.5f, t_us); break;

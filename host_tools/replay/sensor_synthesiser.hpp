@@ -32,7 +32,8 @@ class SensorSynthesiser {
   SensorSynthesiser(const SynthConfig& config, uint32_t loop_rate_hz);
 
   void set_gps_delay_s(float delay_s);
-  // A parameter set the autopilot accepted: GPS_DELAY_MS and the sensor calibration shape the
+  // A recorded parameter set in effect at the first arming (the replayer passes those, whatever
+  // the policy: they describe the sensors): GPS_DELAY_MS and the sensor calibration shape the
   // synthesised readings; other names are ignored.
   void set_param(const std::string& name, float value);
 

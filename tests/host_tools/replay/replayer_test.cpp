@@ -76,6 +76,45 @@ TEST(Replayer, ThresholdOverrideWinsOverRecordedSet) {
   EXPECT_EQ(thr->result, "ok");
 }
 
+// Largest yaw difference between two replays' traces, degrees.
+double max_yaw_difference_deg(const ReplayOutcome& a, const ReplayOutcome& b) {
+  double worst = 0.0;
+  for (size_t i = 0; i < a.trace.size() && i < b.trace.size(); ++i) {
+    const double d = std::remainder(static_cast<double>(a.trace[i].state.euler_rad[2]) -
+                                        static_cast<double>(b.trace[i].state.euler_rad[2]),
+                                    2.0 * 3.14159265358979323846);
+    worst = std::max(worst, std::fabs(d) * 180.0 / 3.14159265358979323846);
+  }
+  return worst;
+}
+
+// A calibration parameter describes the sensor; the sensor itself is as the calibration in effect
+// at arming found it. Tampered in flight (COMPASS_OFS_Y 250 mGauss, about the horizontal field),
+// the autopilot mis-corrects a sensor that did not change: its heading goes wrong, and disabling
+// the tampering in a what-if must remove that. Set before arming, it is the sensor's own offset:
+// the replayed compass carries it, so disabling that set leaves the offset uncorrected.
+TEST(Replayer, CalibrationSetsChangeWhatTheAutopilotBelievesNotTheSensor) {
+  const ReplayEvent tamper = ReplayEvent::param_set(2000000, "COMPASS_OFS_Y", 250.0f);
+  ReplayInput in = quad_mission_input(6.0);
+  in.events.push_back(tamper);
+  const int tamper_index = static_cast<int>(in.events.size()) - 1;
+  ReplayPolicy off;
+  off.disabled_events = {tamper_index};
+  const ReplayOutcome tampered = replay(in, ReplayPolicy{});
+  const ReplayOutcome untampered = replay(in, off);
+  EXPECT_GT(max_yaw_difference_deg(tampered, untampered), 10.0) << "the tampering had no effect in the replay";
+
+  ReplayInput calibrated = quad_mission_input(6.0);
+  calibrated.events.insert(calibrated.events.begin(), ReplayEvent::param_set(0, "COMPASS_OFS_Y", 250.0f));
+  ReplayPolicy uncorrected;
+  uncorrected.disabled_events = {0};
+  const ReplayOutcome with_calibration = replay(calibrated, ReplayPolicy{});
+  EXPECT_LT(max_yaw_difference_deg(with_calibration, replay(quad_mission_input(6.0), ReplayPolicy{})), 0.5)
+      << "a calibrated sensor reads as an ideal one";
+  EXPECT_GT(max_yaw_difference_deg(with_calibration, replay(calibrated, uncorrected)), 10.0)
+      << "without its calibration set the offset is left uncorrected";
+}
+
 ReplayInput rover_with_disturbance_steps() {
   ReplayInput in = passive_rover_input(3.0);
   testing::push_disturbance_n(&in, 1000000, 1.0f);
