@@ -48,9 +48,12 @@ void SensorSynthesiser::set_param(const std::string& name, float value) {
 }
 
 bool SensorSynthesiser::due(uint64_t tick, uint32_t rate_hz) const {
+  // Reading k of a sensor at rate f is due on the first tick at or after k / f, as the vehicle's
+  // sensors arrive: "every loop/f-th tick" rounds a rate that does not divide the loop up (a
+  // 20 Hz barometer at the rover's 50 Hz read at 25 Hz).
   if (rate_hz == 0 || rate_hz >= loop_hz_) return true;
-  const uint64_t every = loop_hz_ / rate_hz;
-  return tick % every == 0;
+  if (tick == 0) return true;
+  return tick * rate_hz / loop_hz_ != (tick - 1) * rate_hz / loop_hz_;
 }
 
 rvp::core::SensorFrame SensorSynthesiser::synthesise(uint64_t tick, uint64_t t_us,

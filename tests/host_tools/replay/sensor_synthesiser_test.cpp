@@ -44,5 +44,23 @@ TEST(SensorSynthesiser, RangefinderTiltedBeyondSixtyDegreesHasNoReading) {
   EXPECT_FALSE(f.range.healthy);
 }
 
+TEST(SensorSynthesiser, SlowSensorsComeAtTheirRateWhenItDoesNotDivideTheLoop) {
+  // The rover: a 20 Hz barometer on a 50 Hz loop gives 20 readings a second (every 2.5 ticks
+  // on average), not 25.
+  SensorSynthesiser synth(SynthConfig{}, 50);
+  const rvp::core::VehicleState s{};
+  const float accel[3] = {0.0f, 0.0f, 0.0f};
+  int baro = 0, gps = 0, mag = 0;
+  for (uint64_t tick = 0; tick < 500; ++tick) {  // 10 s
+    const rvp::core::SensorFrame f = synth.synthesise(tick, tick * 20000u, s, accel);
+    baro += f.baro.fresh ? 1 : 0;
+    gps += f.gps.fresh ? 1 : 0;
+    mag += f.mag.fresh ? 1 : 0;
+  }
+  EXPECT_EQ(baro, 200);
+  EXPECT_EQ(gps, 50);
+  EXPECT_EQ(mag, 500);
+}
+
 }  // namespace
 }  // namespace rvp::replay
