@@ -114,10 +114,6 @@ ReplayModel replay_model_from(const rvp::core::LoggerModel& m) {
   r.quad = m.quad;
   r.rover = m.rover;
   r.model_id.assign(m.model_id.data(), m.model_id.size());
-  // The on-board logger steps its disturbance observer with the lagged command
-  // (core/logger/disturbance_observer.cpp) and sysid fitted the coefficients that way: the
-  // replayed vehicle must see the same motor lag, or the re-applied d^ answers another model.
-  r.command_lag = true;
   return r;
 }
 

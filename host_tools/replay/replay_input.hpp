@@ -37,8 +37,8 @@ struct ReplayModel {
   rvp::core::model::RoverCoefficients rover;
   std::string model_id;
   // Feed the model through core/model CommandLag (command_lag.hpp) as sysid fitted it. Must match
-  // what the on-board logger fed its disturbance observer (the lagged command): replay_model_from()
-  // sets it; off only for hand-made test inputs, whose made-up coefficients have no lag.
+  // what the on-board logger fed its disturbance observer, or the re-applied d^ double-counts
+  // the lag; the logger of this commit feeds raw commands, so the adapter leaves it off.
   bool command_lag = false;
 };
 

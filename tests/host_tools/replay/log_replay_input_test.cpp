@@ -49,9 +49,6 @@ TEST(LogReplayInput, AModelOfTheLogsVehicleTypeIsTaken) {
                                                model_of(rvp::core::pb::VehicleType::kRover, "rover-1"));
   EXPECT_FALSE(in.quad());
   EXPECT_EQ(in.model.model_id, "rover-1");
-  // The logger's disturbance observer stepped the model with the lagged command, as sysid fitted
-  // it: the replayed vehicle must be fed the same way, or the logged d^ answers another model.
-  EXPECT_TRUE(in.model.command_lag);
 }
 
 }  // namespace
