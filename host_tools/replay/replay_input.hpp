@@ -36,9 +36,11 @@ struct ReplayModel {
   rvp::core::model::QuadCoefficients quad;
   rvp::core::model::RoverCoefficients rover;
   std::string model_id;
-  // Feed the model through core/model CommandLag (command_lag.hpp) as sysid fitted it. Must match
-  // what the on-board logger fed its disturbance observer, or the re-applied d^ double-counts
-  // the lag; the logger of this commit feeds raw commands, so the adapter leaves it off.
+  // Feed the model through core/model CommandLag (command_lag.hpp) as sysid fitted it. The
+  // on-board logger's disturbance observer does; the log adapter still leaves it off, measured
+  // (2026-12-18): on, attitude vs the full-rate estimate improved by up to 0.2 deg, but the
+  // suite's p03 what-if without PSC_POSXY_P kept oscillating where its re-flight does not, so one
+  // of its two root causes went unnamed. Which one the replay should use is open.
   bool command_lag = false;
 };
 
