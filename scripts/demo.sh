@@ -76,13 +76,6 @@ done
 # The log as a forensics engineer gets it: pulled off the vehicle over CAN. The Cortex-A7 vehicle
 # build serves the first case's card image on a real kernel CAN bus (vcan0 in a QEMU guest,
 # scripts/vm_can.sh) and `rvplayer offload pull` copies it; the copy is diagnosed again.
-set -- $CASES
-if [ $# = 0 ]; then
-  echo
-  echo "(CAN offload skipped: DEMO_CASES names no attack case to pull)"
-  set -- ""
-fi
-OFF=$OUT/$1
 A7_SERVER=build/host/cross-a7/platform/linux/offload_server_linux
 X86_SERVER=build/host/platform/linux/offload_server_linux
 pull_over_can() {  # pull_over_can SERVER [qemu-arm]
@@ -92,26 +85,31 @@ pull_over_can() {  # pull_over_can SERVER [qemu-arm]
   scripts/vm_can.sh scripts/offload_guest.sh "$PWD/$RVPLAYER" "$PWD/$1" "$PWD/$OFF/onboard.rvlog" \
     "$PWD/$OFF/pulled.rvlog" ${2:-} || RC=$?
 }
-RC=1
-[ -n "$1" ] || RC=skip
-if [ "$RC" = skip ]; then
-  :
-elif [ -x "$A7_SERVER" ]; then
-  pull_over_can "$A7_SERVER" qemu-arm
-  [ "$RC" = 0 ] || [ "$RC" = 77 ] || echo "(the Cortex-A7 server failed with status $RC; the x86-64 build serves instead)"
-fi
-if [ "$RC" != 0 ] && [ "$RC" != 77 ] && [ "$RC" != skip ]; then pull_over_can "$X86_SERVER"; fi
-if [ "$RC" = skip ]; then
-  :
-elif [ "$RC" = 77 ]; then
-  echo "(CAN offload skipped: this machine cannot boot the guest, see above)"
-elif [ "$RC" != 0 ]; then
-  exit "$RC"
+offload_case() {  # offload_case CASE: pull CASE's card image over CAN and diagnose the copy
+  OFF=$OUT/$1
+  RC=1
+  if [ -x "$A7_SERVER" ]; then
+    pull_over_can "$A7_SERVER" qemu-arm
+    [ "$RC" = 0 ] || [ "$RC" = 77 ] || echo "(the Cortex-A7 server failed with status $RC; the x86-64 build serves instead)"
+  fi
+  if [ "$RC" != 0 ] && [ "$RC" != 77 ]; then pull_over_can "$X86_SERVER"; fi
+  if [ "$RC" = 77 ]; then
+    echo "(CAN offload skipped: this machine cannot boot the guest, see above)"
+  elif [ "$RC" != 0 ]; then
+    exit "$RC"
+  else
+    cmp "$OFF/onboard.rvlog" "$OFF/pulled.rvlog" && echo "the pulled copy is the card's image, byte for byte"
+    case "$1" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac
+    "$RVPLAYER" diagnose "$OFF/pulled.rvlog" --model "$OUT/models/$VEHICLE.model" --scenario "scenarios/attacks/$1.txtpb" \
+      --out "$OFF/diag_pulled" 2>/dev/null | tail -2
+  fi
+}
+set -- $CASES
+if [ $# = 0 ]; then
+  echo
+  echo "(CAN offload skipped: DEMO_CASES names no attack case to pull)"
 else
-  cmp "$OFF/onboard.rvlog" "$OFF/pulled.rvlog" && echo "the pulled copy is the card's image, byte for byte"
-  case "$1" in *rover*) VEHICLE=rover ;; *) VEHICLE=quad ;; esac
-  "$RVPLAYER" diagnose "$OFF/pulled.rvlog" --model "$OUT/models/$VEHICLE.model" --scenario "scenarios/attacks/$1.txtpb" \
-    --out "$OFF/diag_pulled" 2>/dev/null | tail -2
+  offload_case "$1"
 fi
 
 echo

@@ -186,8 +186,10 @@ void ReplayRun::start() {
   // correction would cancel it, and a tampered COMPASS_OFS_Y that flew the vehicle 49 m off its
   // track replayed as harmless.
   uint64_t t_arm_us = UINT64_MAX;
-  for (const ReplayEvent& e : in_.events) {
-    if (e.kind == ReplayEventKind::kArm && e.value > 0.5f) t_arm_us = std::min(t_arm_us, e.t_us);
+  for (const std::vector<ReplayEvent>* events : {&in_.events, &in_.autopilot_events}) {  // as recorded_armed_at
+    for (const ReplayEvent& e : *events) {
+      if (e.kind == ReplayEventKind::kArm && e.value > 0.5f) t_arm_us = std::min(t_arm_us, e.t_us);
+    }
   }
   for (const Scheduled& s : schedule_) {
     if (s.index >= 0 && s.event->kind == ReplayEventKind::kParamSet && s.event->t_us <= t_arm_us) {
