@@ -57,10 +57,13 @@ void eval_help(std::ostream& out) {
          "              Goal: >= 1000x real time.\n\n"
          "example: rvplayer eval sim-speed --runs 7\n\n";
   out << "usage: rvplayer eval log-size --model FILE [--runs N] [--wind MPS]... [--raw-with state|disturbance|both]\n"
-         "                              [--verbose] [--pred-err] SCENARIO...\n"
+         "                              [--verbose] [--pred-err] [--oracle-state] SCENARIO...\n"
          "  log-size    bytes per flight-hour of the on-board log and reduction vs naive full-rate\n"
          "              logging (median of N seeds), bytes per record kind, alpha histogram (--verbose),\n"
-         "              the state that drives alpha (--pred-err). Same as `rvplayer log size-bench`.\n\n";
+         "              the state that drives alpha (--pred-err). Same as `rvplayer log size-bench`.\n"
+         "              --oracle-state hands the logger the simulator's ground-truth state instead of\n"
+         "              the estimate (the autopilot still flies on its estimate): a bound showing how\n"
+         "              much of the sample rate is the model's own error, with no estimator noise.\n\n";
   out << "  attacks     the attack suite (scenarios/attacks, --suite DIR) flown and diagnosed: Table VIII\n"
          "              per kind (TP/FP/FN, start-time error, replays, wall time); needs --quad-model\n"
          "              and --rover-model\n\n";

@@ -20,7 +20,8 @@ namespace {
 void log_help(std::ostream& out) {
   out << "usage: rvplayer log dump LOG [--json] [--boot ID]\n"
          "       rvplayer log stats LOG [--boot ID]\n"
-         "       rvplayer log size-bench --model FILE [--runs N] [--wind MPS]... SCENARIO...\n\n"
+         "       rvplayer log size-bench --model FILE [--runs N] [--wind MPS]... SCENARIO...\n"
+         "                               (all options: rvplayer eval --help, log-size)\n\n"
          "Reads an on-board log (onboard.rvlog, written by `rvplayer fly --model` or a firmware\n"
          "image) through the store's crash recovery (storage/SPEC.md) and libprotobuf (proto/log.proto).\n"
          "  dump        every recovered record in log order, one per line: text, or JSON lines\n"

@@ -10,6 +10,7 @@
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
+#include "host_tools/fieldsim/truth_state.hpp"
 #include "host_tools/logfile/log_file.hpp"
 #include "host_tools/logfile/model_file.hpp"
 #include "host_tools/logfile/onboard_log_sink.hpp"
@@ -19,13 +20,38 @@ namespace {
 
 namespace pb = rvp::core::pb;
 
+// The simulator's ground truth in the estimate's form: what a logger with a perfect estimator
+// would be given (--oracle-state).
+rvp::core::VehicleState truth_as_estimate(const rvp::fieldsim::TruthState& t) {
+  rvp::core::VehicleState s{};
+  const Eigen::Vector3d euler = rvp::fieldsim::euler_zyx(t.att_body_to_ned);
+  for (int i = 0; i < 3; ++i) {
+    s.pos_ned_m[i] = static_cast<float>(t.pos_ned_m[i]);
+    s.vel_ned_mps[i] = static_cast<float>(t.vel_ned_mps[i]);
+    s.euler_rad[i] = static_cast<float>(euler[i]);
+    s.rates_body_radps[i] = static_cast<float>(t.rates_body_radps[i]);
+  }
+  return s;
+}
+
 // Counts the naive full-rate bytes (see the header) while passing the flight to the real logger.
+// With `oracle`, the logger is handed the ground-truth state instead of the estimate (the
+// autopilot still flies on its estimate): a bound, not a vehicle — how many samples the model's
+// own error asks for once estimator noise and corrections are gone.
 class NaiveSizeTap final : public rvp::fieldsim::FlightTap {
  public:
-  NaiveSizeTap(rvp::logfile::OnboardLogSink& inner, uint32_t loop_rate_hz) : inner_(inner), rate_hz_(loop_rate_hz) {}
+  NaiveSizeTap(rvp::logfile::OnboardLogSink& inner, uint32_t loop_rate_hz, bool oracle)
+      : inner_(inner), rate_hz_(loop_rate_hz), oracle_(oracle) {}
   void on_event(const rvp::core::Event& e) noexcept override { inner_.on_event(e); }
   void on_tick(const rvp::fieldsim::TickRecord& r) override {
-    inner_.on_tick(r);
+    if (oracle_ && r.truth != nullptr) {
+      const rvp::core::VehicleState truth = truth_as_estimate(*r.truth);
+      rvp::fieldsim::TickRecord o = r;
+      o.estimate = &truth;
+      inner_.on_tick(o);
+    } else {
+      inner_.on_tick(r);
+    }
     const uint64_t t = r.frame->t_us;
     bytes_ += pb::encoded_size(rvp::core::make_state_record(t, *r.estimate));
     pb::DisturbanceRecord d{};
@@ -42,6 +68,7 @@ class NaiveSizeTap final : public rvp::fieldsim::FlightTap {
  private:
   rvp::logfile::OnboardLogSink& inner_;
   uint32_t rate_hz_;
+  bool oracle_;
   uint64_t bytes_ = 0;
 };
 
@@ -71,7 +98,7 @@ struct RunResult {
 };
 
 RunResult fly_once(const rvp::proto::Scenario& sc, const rvp::core::LoggerModel& model, bool raw_with_state,
-                   bool pred_err) {
+                   bool pred_err, bool oracle) {
   rvp::core::AdaptiveLoggerConfig cfg;
   cfg.loop_rate_hz = sc.vehicle() == rvp::proto::VEHICLE_QUAD ? 400u : 50u;
   cfg.raw_sensors_with_state = raw_with_state;
@@ -79,7 +106,7 @@ RunResult fly_once(const rvp::proto::Scenario& sc, const rvp::core::LoggerModel&
   rvp::logfile::OnboardLogSink sink(model, cfg,
                                     rvp::logfile::OnboardLogSink::sectors_for_flight(sc.duration_s(), cfg.loop_rate_hz));
   sink.enable_tick_timing(true);
-  NaiveSizeTap tap(sink, cfg.loop_rate_hz);
+  NaiveSizeTap tap(sink, cfg.loop_rate_hz, oracle);
   rvp::fieldsim::FlyOptions opt;
   opt.tap = &tap;
   const rvp::fieldsim::FlightResult fr = rvp::fieldsim::fly(sc, opt);
@@ -168,7 +195,7 @@ int run_log_size_bench(const std::vector<std::string>& args) {
   std::vector<double> winds;
   std::vector<bool> placements;  // raw_sensors_with_state
   int runs = 3;
-  bool pred_err = false, verbose = false;
+  bool pred_err = false, verbose = false, oracle = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -185,6 +212,7 @@ int run_log_size_bench(const std::vector<std::string>& args) {
       if (v != "state" && v != "disturbance" && v != "both") throw UsageError{"--raw-with state|disturbance|both"};
     } else if (a == "--pred-err") pred_err = true;
     else if (a == "--verbose") verbose = true;
+    else if (a == "--oracle-state") oracle = true;
     else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option '" + a + "'"};
     else scenarios.push_back(a);
   }
@@ -205,7 +233,7 @@ int run_log_size_bench(const std::vector<std::string>& args) {
         const uint64_t seed0 = sc.seed();
         for (int k = 0; k < runs; ++k) {
           sc.set_seed(seed0 + static_cast<uint64_t>(k));
-          rs.push_back(fly_once(sc, model, with_state, pred_err));
+          rs.push_back(fly_once(sc, model, with_state, pred_err, oracle));
           red.push_back(reduction(rs.back()));
           med.push_back(rs.back().tick_median_ns);
           p99.push_back(rs.back().tick_p99_ns);

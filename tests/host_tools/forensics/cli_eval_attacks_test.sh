@@ -4,7 +4,8 @@
 # flights, the suite c01 + p02 copied from scenarios/attacks, and the table must score both
 # cases as true positives with no false positive or negative, for RVPlayer and with MAYDAY's
 # row present; a missing or empty suite directory must fail with exit status 1 and say why; an
-# unknown or missing benchmark name is a usage error naming every benchmark.
+# unknown or missing benchmark name is a usage error naming every benchmark; log-size's
+# --oracle-state bound logs fewer samples than the estimate.
 # Registered in ctest as host_tools_eval_attacks_cli.
 # usage: cli_eval_attacks_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
 set -eu
@@ -40,6 +41,20 @@ for bad in "$WORK/nonexistent" "$WORK/empty"; do
   [ "$rc" -eq 1 ] || fail "suite $bad: exit $rc, want 1"
   grep -q "suite '$bad'" "$WORK/err.txt" || fail "suite $bad: the message does not name the suite: $(cat "$WORK/err.txt")"
 done
+
+# log-size --oracle-state hands the logger the ground-truth state: with no estimator noise left in
+# what the shadow model is compared with, the rover must log fewer disturbance samples per second
+# than on its estimate (the flag must reach the logger, not only the table).
+dist_per_s() {
+  "$RVP" eval log-size --model "$WORK/rover.model" --runs 1 --wind 0 $1 "$SC/rover_straight.txtpb" \
+    > "$WORK/size.txt" 2>&1 || { cat "$WORK/size.txt"; fail "eval log-size $1 exited $?"; }
+  awk '$1 == "rover_straight" { print $9; exit }' "$WORK/size.txt"
+}
+est=$(dist_per_s "")
+oracle=$(dist_per_s --oracle-state)
+[ -n "$est" ] && [ -n "$oracle" ] || fail "log-size printed no rover_straight row"
+awk -v e="$est" -v o="$oracle" 'BEGIN { exit !(o < 0.5 * e) }' \
+  || fail "log-size --oracle-state: $oracle samples/s, on the estimate $est: want fewer than half"
 
 # A wrong or missing benchmark name is a usage error (exit 2) that lists every benchmark there is.
 for args in "nosuch" ""; do
