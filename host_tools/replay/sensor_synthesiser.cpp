@@ -81,7 +81,9 @@ rvp::core::SensorFrame SensorSynthesiser::synthesise(uint64_t tick, uint64_t t_u
   f.mag.fresh = false;
   f.range.fresh = false;
   if (due(tick, cfg_.gps_rate_hz)) {
-    const uint64_t back = std::min<uint64_t>(tick, delay_ticks_);
+    // A replay of an imported log starts at its first record's tick, not at 0: the delay reaches
+    // back only over ticks synthesised (before them the history holds no state, not the origin).
+    const uint64_t back = std::min<uint64_t>(synthesised_, delay_ticks_);
     const PosVel& d = history_[static_cast<size_t>((tick - back) % history_.size())];
     for (int i = 0; i < 3; ++i) {
       f.gps.pos_ned_m[i] = d.pos[i];
@@ -117,6 +119,7 @@ rvp::core::SensorFrame SensorSynthesiser::synthesise(uint64_t tick, uint64_t t_u
     }
   }
   held_ = f;
+  ++synthesised_;
   return f;
 }
 

@@ -38,7 +38,9 @@ class SensorSynthesiser {
   void set_param(const std::string& name, float value);
 
   // The frame for control tick `tick` (t_us) from the state at that tick and the NED
-  // acceleration acting on it. Ticks must be consecutive from 0.
+  // acceleration acting on it. Ticks must be consecutive (from the replay's first tick, which is
+  // not 0 for a log that starts late: the GPS delay then holds the first state until it has
+  // history).
   rvp::core::SensorFrame synthesise(uint64_t tick, uint64_t t_us, const rvp::core::VehicleState& s,
                                     const float accel_ned_mps2[3]);
 
@@ -53,6 +55,7 @@ class SensorSynthesiser {
   uint32_t loop_hz_;
   std::vector<PosVel> history_;  // ring, one entry per tick
   size_t delay_ticks_ = 0;
+  uint64_t synthesised_ = 0;  // frames returned so far (history entries that hold a state)
   float mag_offset_ga_[3] = {0.0f, 0.0f, 0.0f};      // in the raw reading (= -COMPASS_OFS)
   float accel_offset_mps2_[3] = {0.0f, 0.0f, 0.0f};  // in the raw reading (= INS_ACCOFFS)
   rvp::core::SensorFrame held_{};

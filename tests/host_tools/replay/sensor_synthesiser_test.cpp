@@ -62,5 +62,28 @@ TEST(SensorSynthesiser, SlowSensorsComeAtTheirRateWhenItDoesNotDivideTheLoop) {
   EXPECT_EQ(mag, 500);
 }
 
+TEST(SensorSynthesiser, GpsOfAReplayStartingLateIsNeverTheOriginItHasNoHistoryFor) {
+  // An imported log's replay starts at its first record's tick (here 40 s in, 1 km north) with
+  // GPS_DELAY_MS 150 ms = 60 ticks of history not yet filled: the first fixes are the first
+  // state, as the delay would have held it, not (0, 0, 0).
+  SensorSynthesiser synth(SynthConfig{}, 400);
+  synth.set_param("GPS_DELAY_MS", 150.0f);
+  const float accel[3] = {0.0f, 0.0f, 0.0f};
+  const uint64_t tick0 = 16000;
+  int fixes = 0;
+  for (uint64_t k = 0; k < 200; ++k) {
+    rvp::core::VehicleState s{};
+    s.pos_ned_m[0] = 1000.0f + 0.01f * static_cast<float>(k);  // 4 m/s north
+    s.pos_ned_m[2] = -30.0f;
+    const rvp::core::SensorFrame f = synth.synthesise(tick0 + k, (tick0 + k) * 2500u, s, accel);
+    if (!f.gps.fresh) continue;
+    ++fixes;
+    const float delayed_k = k < 60 ? 0.0f : static_cast<float>(k - 60);
+    EXPECT_NEAR(f.gps.pos_ned_m[0], 1000.0f + 0.01f * delayed_k, 1e-3f) << "tick " << k;
+    EXPECT_NEAR(f.gps.pos_ned_m[2], -30.0f, 1e-6f) << "tick " << k;
+  }
+  EXPECT_GE(fixes, 2);
+}
+
 }  // namespace
 }  // namespace rvp::replay
