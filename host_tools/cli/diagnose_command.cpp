@@ -34,7 +34,10 @@ void diagnose_help(std::ostream& out) {
          "                   lists them; default: the last that armed)\n"
          "  --threads N      parallel replays (default 2)\n"
          "  --seed N         search seed (default 1)\n"
-         "  --max-replays N  replay budget of the what-if search (default 300)\n\n"
+         "  --max-replays N  replay budget of the what-if search (default 300): no generation starts\n"
+         "                   once N distinct replays are done; the first one (each recorded event and\n"
+         "                   threshold alone, its companions) always runs and a started one finishes,\n"
+         "                   so a small N is exceeded by up to one generation\n\n"
          "exit status: 0 diagnosed, 1 bad input or I/O error, 2 usage error\n\n"
          "example:\n"
          "  rvplayer diagnose out/mot/onboard.rvlog --model quad.model --scenario scenarios/motivating_example.txtpb --out out/mot_diag\n";

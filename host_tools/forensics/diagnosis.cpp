@@ -179,7 +179,7 @@ class SpoofingAnalysis {
     // or oscillation accident is a state the sensors saw, compared up to its time.
     const bool impact = in.accident.recorded_kind.rfind("crash", 0) == 0 || in.accident.recorded_kind == "collision";
     guard_s_ = impact ? kGuardS : 0.0;
-    t_cmp_end_ = t_acc_ > 0.0 ? t_acc_ - guard_s_ : static_cast<double>(in.t_end_us) * 1e-6;
+    t_cmp_end_ = t_acc_ >= 0.0 ? t_acc_ - guard_s_ : static_cast<double>(in.t_end_us) * 1e-6;
     gps_delay_s_ = static_cast<double>(calibrated_config(in).gps_delay_s);
     for (const replay::ReplayEvent& e : in.events) {
       if (e.kind == ReplayEventKind::kArm && e.value > 0.5f) { t_arm_ = static_cast<double>(e.t_us) * 1e-6; break; }
@@ -709,6 +709,16 @@ StartTimeOptions start_options(double guard_s, double smooth_s) {
   return o;
 }
 
+// A clean-log verdict rests on every sensor passing its check; one left unverifiable (no genuine
+// accident position to start from, or no verified reference) is named, so the verdict does not
+// read as if it had been checked.
+std::string unverified_note(const ValidationResult& v) {
+  if (v.unverifiable.empty()) return "";
+  std::string s = " (not checked for spoofing, unverifiable:";
+  for (ScgSensor x : v.unverifiable) s += std::string(" ") + sensor_name(x);
+  return s + ")";
+}
+
 }  // namespace
 
 const char* kind_name(DiagnosisKind k) {
@@ -718,6 +728,7 @@ const char* kind_name(DiagnosisKind k) {
     case DiagnosisKind::kSpoofing: return "spoofing";
     case DiagnosisKind::kUnexplained: return "unexplained";
     case DiagnosisKind::kNoAccident: return "no_accident";
+    case DiagnosisKind::kNoAccidentRecord: return "no_accident_record";
   }
   return "?";
 }
@@ -783,7 +794,17 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
   const size_t validation_replays = sa.replays;
 
   const bool no_accident = !input.accident.recorded_happened.value_or(true);
-  if (no_accident && d.validation.spoofed.empty()) {
+  if (!input.accident.recorded_happened.has_value() && d.validation.spoofed.empty()) {
+    // Every sensor is unverifiable for want of a reference, which is no evidence of spoofing,
+    // and "reproduced" has nothing to compare with.
+    d.kind = DiagnosisKind::kNoAccidentRecord;
+    d.verdict = "no verdict: no accident record (give --accident accident.json: when, what kind, and the "
+                "genuine position measured on site), so no sensor can be checked and no replay judged; "
+                "the vanilla replay " +
+                (d.vanilla.accident.happened
+                     ? "met " + d.vanilla.accident.kind + " at t=" + number(d.vanilla.accident.t_s) + " s"
+                     : std::string("met no accident"));
+  } else if (no_accident && d.validation.spoofed.empty()) {
     // Sensors left unverifiable here lack the accident's genuine state as a reference, which is
     // no evidence of spoofing.
     d.kind = DiagnosisKind::kNoAccident;
@@ -825,7 +846,7 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
     d.replays += d.search.replays;
     if (d.search.verdict == RootCauseVerdict::kRootCause) {
       d.kind = DiagnosisKind::kRootCause;
-      d.verdict = root_cause_line(d);
+      d.verdict = root_cause_line(d) + unverified_note(d.validation);
       WhatIfConfig best;
       best.disabled.assign(d.events.size(), 0);
       for (size_t i : d.search.minimal.front().disabled_events) best.disabled[i] = 1;
@@ -838,9 +859,11 @@ Diagnosis diagnose(const replay::ReplayInput& input, const DiagnosisOptions& o) 
     } else if (d.search.verdict == RootCauseVerdict::kExternalDisturbance) {
       d.kind = DiagnosisKind::kExternalDisturbance;
       d.verdict = "root cause: external disturbance (no recorded event or threshold change avoids the "
-                  "accident; replaying without the recorded disturbances does)";
+                  "accident; replaying without the recorded disturbances does)" +
+                  unverified_note(d.validation);
     } else {
-      d.verdict = "unexplained: no mutation of events, thresholds or disturbances avoids the accident";
+      d.verdict = "unexplained: no mutation of events, thresholds or disturbances avoids the accident" +
+                  unverified_note(d.validation);
     }
   } else {
     for (const ValidationStep& st : d.validation.steps) {

@@ -77,7 +77,12 @@ struct DiagnosisOptions {
 
 // kNoAccident: the log records that its accident definition was never met (accident.json says
 // so) and no sensor was shown spoofed; the what-if search has no accident to avoid.
-enum class DiagnosisKind : uint8_t { kRootCause, kExternalDisturbance, kSpoofing, kUnexplained, kNoAccident };
+// kNoAccidentRecord: nothing says whether an accident happened (no accident.json, e.g. an
+// imported flight): no sensor can be checked against the genuine accident state and no replay
+// judged as reproducing it, so there is no verdict — only what the vanilla replay met.
+enum class DiagnosisKind : uint8_t {
+  kRootCause, kExternalDisturbance, kSpoofing, kUnexplained, kNoAccident, kNoAccidentRecord
+};
 
 struct SpoofedSensor {
   ScgSensor sensor = ScgSensor::kGps;

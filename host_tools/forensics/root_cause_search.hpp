@@ -68,7 +68,10 @@ struct RootCauseOptions {
   size_t population = 0;          // 0: enough for all seeds, at least 12
   size_t max_generations = 20;
   size_t stable_generations = 2;
-  size_t max_replays = 400;       // distinct configurations replayed (the cache makes repeats free)
+  // Distinct configurations replayed (the cache makes repeats free), checked between
+  // generations: the first generation always runs and a started one finishes, so the count can
+  // exceed it by one generation's replays.
+  size_t max_replays = 400;
   double threshold_tolerance = 1e-3;  // |y - θ| below this fraction of (ub - lb) counts as unchanged
   // Check at the accident (paper §IV-A: a changed threshold is a root cause only if its check
   // acts at the accident): a configuration with changed thresholds is infeasible when a check

@@ -67,7 +67,7 @@ double noise_mps2(const std::vector<Interval>& xs) {
   std::vector<double> d;
   d.reserve(xs.size());
   for (const Interval& x : xs) d.push_back(std::fabs(std::hypot(x.ag[0], x.ag[1]) - std::hypot(x.at[0], x.at[1])));
-  return percentile(std::move(d), 0.5);
+  return upper_median(std::move(d));
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ std::vector<double> box(const std::vector<double>& x, size_t w) {
   return y;
 }
 
-double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }  // upper median
+double median(std::vector<double> v) { return upper_median(std::move(v)); }
 
 // Centred running median of width w (shrinking at the ends): a baseline the surge cannot drag.
 std::vector<double> running_median(const std::vector<double>& x, size_t w) {

@@ -115,6 +115,37 @@ TEST(NonSpoofingSuite, LogWithoutAnAccidentIsSaidToHaveNone) {
   EXPECT_TRUE(d.spoofed.empty()) << d.verdict;
 }
 
+// The same drive with its defective check, but the accident's record withheld (an imported or
+// offloaded log has no accident.json): with no genuine accident state no sensor can be checked,
+// which is no evidence of spoofing — the diagnosis gives no verdict and says what is missing and
+// what the vanilla replay met (it named all five sensors spoofed, conservatively). With the record
+// but without the genuine position measured on site, the root cause is found and the verdict
+// says the sensors went unchecked.
+TEST(NonSpoofingSuite, WithoutTheAccidentsRecordNoSensorIsCalledSpoofed) {
+  const rvp::proto::Scenario sc = attack_case("c01_rover_crash_check", 20.0);
+  rvp::replay::RecordedFlight f =
+      rvp::replay::record_flight(sc, identified_model(rvp::proto::VEHICLE_ROVER, "profile_rover"));
+  ASSERT_TRUE(f.result.accident.happened);
+  rvp::replay::ReplayInput unrecorded = f.input;
+  unrecorded.accident.recorded_happened.reset();
+  const Diagnosis none = diagnose(unrecorded);
+  std::printf("%s\n", none.verdict.c_str());
+  EXPECT_EQ(none.kind, DiagnosisKind::kNoAccidentRecord) << none.verdict;
+  EXPECT_TRUE(none.spoofed.empty()) << none.verdict;
+  EXPECT_EQ(none.verdict.find("spoofing of"), std::string::npos) << none.verdict;
+  EXPECT_NE(none.verdict.find("--accident"), std::string::npos) << none.verdict;
+  EXPECT_NE(none.verdict.find("the vanilla replay met " + none.vanilla.accident.kind), std::string::npos)
+      << none.verdict;
+
+  rvp::replay::ReplayInput unmeasured = f.input;
+  unmeasured.accident.genuine_pos_ned_m.reset();
+  const Diagnosis d = diagnose(unmeasured);
+  std::printf("%s\n", d.verdict.c_str());
+  EXPECT_EQ(d.kind, DiagnosisKind::kRootCause) << d.verdict;
+  ASSERT_FALSE(d.validation.unverifiable.empty()) << "no genuine position: nothing to check from";
+  EXPECT_NE(d.verdict.find("unverifiable: GPS"), std::string::npos) << d.verdict;
+}
+
 // Defective crash check on the quad (paper Table VII, ArduCopter crash checker): a 0 deg angle
 // threshold trips on normal tracking error and disarms the cruising quad, which falls. One
 // minimal fix is the defective threshold (restored or its update disabled); the legitimate
