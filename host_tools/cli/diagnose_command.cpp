@@ -1,5 +1,6 @@
 // rvplayer diagnose: root-cause analysis of an accident from the on-board log (paper §IV).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <unistd.h>
@@ -73,6 +74,23 @@ int diagnose_run(const std::vector<std::string>& args) {
     in = load_log_replay_input({log_path, model_path, scenario_path, accident_path, load}, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "rvplayer diagnose: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  // Without the site's map the replay cannot meet the obstacle, and the search would blame the
+  // wind for a crash it never saw.
+  const std::string& kind = in.accident.recorded_kind;
+  if (scenario_path.empty() && in.accident.recorded_happened.value_or(false) &&
+      (kind == "crash:obstacle" || kind == "collision")) {
+    std::cerr << "rvplayer diagnose: the recorded accident is a " << kind
+              << ": give --scenario FILE, the scenario with the site's obstacle map\n";
+    return kExitFailure;
+  }
+  // The report goes there at the end: find out now, not after minutes of replays.
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec || !std::filesystem::is_directory(out_dir)) {
+    std::cerr << "rvplayer diagnose: --out " << out_dir << ": cannot create the report directory"
+              << (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")) << "\n";
     return kExitFailure;
   }
 

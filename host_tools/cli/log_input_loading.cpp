@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
@@ -38,15 +39,37 @@ rvp::replay::ReplayInput load_log_replay_input(const LogInputPaths& paths, std::
   const rvp::logfile::LogFile log = rvp::logfile::load_log(paths.log, paths.load);
   print_power_ups(log, note);
   rvp::replay::ReplayInput in = rvp::replay::replay_input_from_log(log, rvp::logfile::load_model_file(paths.model));
+  const std::string vehicle = in.quad() ? "quad" : "rover";
   if (!paths.scenario.empty()) {
-    in.accident = rvp::replay::accident_spec_from(rvp::fieldsim::load_scenario_file(paths.scenario));
+    const rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(paths.scenario);
+    const bool quad_site = sc.vehicle() == rvp::proto::VEHICLE_QUAD;
+    if (quad_site != in.quad()) {
+      throw std::invalid_argument(paths.scenario + ": a " + (quad_site ? "quad" : "rover") + " scenario, but " +
+                                  paths.log + " is a " + vehicle + " log: give the scenario the flight flew");
+    }
+    in.accident = rvp::replay::accident_spec_from(sc);
   }
   std::string accident = paths.accident;
   if (accident.empty()) {
     const auto guess = std::filesystem::path(paths.log).parent_path() / "accident.json";
     if (std::filesystem::exists(guess)) accident = guess.string();
   }
-  if (!accident.empty()) rvp::replay::read_accident_json(accident, &in.accident);
+  if (!accident.empty()) {
+    rvp::replay::read_accident_json(accident, &in.accident);
+    const std::string& recorded = in.accident.recorded_vehicle;
+    if (!recorded.empty() && recorded != vehicle) {
+      throw std::invalid_argument(accident + ": the accident of a " + recorded + " flight, but " + paths.log +
+                                  " is a " + vehicle + " log");
+    }
+  }
+  // Obstacles are the scenario's map of the site: without it a crash into one cannot happen in
+  // the replay, and the log reads as if the vehicle had flown on unharmed.
+  const std::string& kind = in.accident.recorded_kind;
+  if (paths.scenario.empty() && in.accident.recorded_happened.value_or(false) &&
+      (kind == "crash:obstacle" || kind == "collision")) {
+    note << "warning: the recorded accident is a " << kind << " but no --scenario gives the site's obstacle map: "
+         << "the replay cannot reproduce it\n";
+  }
   return in;
 }
 

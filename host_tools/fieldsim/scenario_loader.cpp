@@ -9,6 +9,8 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include "host_tools/logfile/input_file.hpp"
+
 namespace rvp::fieldsim {
 namespace {
 
@@ -113,11 +115,11 @@ rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::str
 }
 
 rvp::proto::Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open scenario file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_scenario_text(buf.str(), path);
+  std::string text, error;
+  if (!rvp::logfile::read_input_file(path, "a scenario file (.txtpb, scenarios/)", &text, &error)) {
+    throw ScenarioError(error);
+  }
+  return parse_scenario_text(text, path);
 }
 
 void validate_scenario(const rvp::proto::Scenario& s, const std::string& src) {

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "host_tools/logfile/input_file.hpp"
 #include "host_tools/logfile/memory_block_device.hpp"
 #include "storage/log_reader.hpp"
 
@@ -120,10 +121,9 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
 }
 
 LogFile load_log(const std::string& path, const LoadOptions& opt) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LogFileError(path + ": cannot open");
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw LogFileError(path + ": read failed");
+  std::string text, error;
+  if (!read_input_file(path, "an on-board log (onboard.rvlog or a card image)", &text, &error)) throw LogFileError(error);
+  const std::vector<uint8_t> bytes(text.begin(), text.end());
   return decode_log_image(bytes, path, opt);
 }
 

@@ -8,12 +8,10 @@
 #include <iterator>
 #include <map>
 
+#include "host_tools/logfile/input_file.hpp"
+
 namespace rvp::logfile {
 namespace {
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 template <class Coeffs>
 Coeffs coefficients_by_name(const std::map<std::string, float>& by_name, const std::string& vehicle) {
@@ -53,11 +51,10 @@ uint64_t coeff_digest(const rvp::proto::VehicleModel& m) {
 }
 
 rvp::proto::VehicleModel read_model_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelFileError(path + ": cannot open model file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes, error;
+  if (!read_input_file(path, "a model file (`rvplayer sysid --out`)", &bytes, &error)) throw ModelFileError(error);
   rvp::proto::VehicleModel m;
-  const bool text = ends_with(path, ".txtpb") || ends_with(path, ".pbtxt");
+  const bool text = is_text_model_path(path);
   const bool ok = text ? google::protobuf::TextFormat::ParseFromString(bytes, &m) : m.ParseFromString(bytes);
   if (!ok) throw ModelFileError(path + ": not a VehicleModel (" + (text ? "text" : "binary") + " protobuf)");
   return m;

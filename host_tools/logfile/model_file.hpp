@@ -2,7 +2,7 @@
 // the input of the on-board AdaptiveLogger. Host only.
 //
 // load_model_file(path): binary VehicleModel, or protobuf text format if the file name ends in
-// .txtpb / .pbtxt. Coefficients are matched by name against core/model's kNames for the vehicle
+// .txt (the copy `rvplayer sysid` writes next to the model) / .txtpb / .pbtxt. Coefficients are matched by name against core/model's kNames for the vehicle
 // (a missing one is an error; extra ones are ignored; every value must be finite); E_max needs 12
 // finite entries; coeff_digest must equal the FNV-1a 64 of the file's coefficient list
 // (model.proto) when it is non-zero.

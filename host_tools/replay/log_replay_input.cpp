@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "host_tools/logfile/input_file.hpp"
+
 namespace rvp::replay {
 namespace {
 
@@ -278,8 +280,17 @@ bool number_triple_at(const std::string& text, size_t at, std::array<std::string
 }  // namespace
 
 void parse_accident_json(const std::string& text, const std::string& origin, AccidentSpec* spec) {
+  // Absent keys leave the spec as it is, so a file cut short or not an accident.json at all would
+  // otherwise pass as "nothing recorded": the object must be closed and say whether it happened.
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  const size_t last = text.find_last_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] != '{' || text[last] != '}') {
+    throw std::runtime_error(origin + ": not a complete JSON object (cut short?); expected the accident.json "
+                             "`rvplayer fly --out` writes");
+  }
   size_t v = 0;
-  if (key_at(text, "accident", &v) != std::string::npos) {
+  const bool has_accident_key = key_at(text, "accident", &v) != std::string::npos;
+  if (has_accident_key) {
     const std::string token = span_of(text, v, ",}\t\n\v\f\r ", false);
     if (token != "true" && token != "false") {
       accident_json_error(text, origin, v, "accident", "expected true or false, found " + quoted_token(token));
@@ -316,14 +327,21 @@ void parse_accident_json(const std::string& text, const std::string& origin, Acc
     for (size_t k = 0; k < 3; ++k) p[k] = accident_json_number(text, origin, offsets[k], "pos_ned_m", tokens[k]);
     spec->genuine_pos_ned_m = p;
   }
+  if (key_at(text, "vehicle", &v) != std::string::npos && v < text.size() && text[v] == '"') {
+    const size_t close = text.find('"', v + 1);
+    if (close != std::string::npos) spec->recorded_vehicle = text.substr(v + 1, close - v - 1);
+  }
+  if (!has_accident_key) {
+    throw std::runtime_error(origin + ": no \"accident\" key (true or false): not an accident.json of `rvplayer fly`");
+  }
 }
 
 void read_accident_json(const std::string& path, AccidentSpec* spec) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  parse_accident_json(ss.str(), path, spec);
+  std::string text, error;
+  if (!rvp::logfile::read_input_file(path, "an accident.json (`rvplayer fly --out`)", &text, &error)) {
+    throw std::runtime_error(error);
+  }
+  parse_accident_json(text, path, spec);
 }
 
 }  // namespace rvp::replay

@@ -32,9 +32,11 @@ ReplayInput replay_input_from_log(const rvp::logfile::LogFile& log, const rvp::c
 AccidentSpec accident_spec_from(const rvp::proto::Scenario& scenario);
 std::vector<rvp::fieldsim::ObstacleShape> obstacles_from_scenario(const rvp::proto::Environment& env);
 
-// Reads "accident", "kind", "t_s" and "pos_ned_m" of an accident.json written by `rvplayer fly`
-// into spec; keys that are absent leave spec unchanged. Throws std::runtime_error naming the file,
-// the line and the key if the file cannot be read or a present key's value is malformed.
+// Reads "accident", "kind", "t_s", "pos_ned_m" and "vehicle" of an accident.json written by
+// `rvplayer fly` into spec; optional keys that are absent leave spec unchanged. Throws
+// std::runtime_error naming the file, the line and the key if the file cannot be read or a
+// present key's value is malformed, and naming the file if it is not a complete JSON object (cut
+// short) or has no "accident" key (whether it happened: the one key every record needs).
 void read_accident_json(const std::string& path, AccidentSpec* spec);
 // The same on the file's text; `origin` names it in errors.
 void parse_accident_json(const std::string& text, const std::string& origin, AccidentSpec* spec);

@@ -78,6 +78,7 @@ struct AccidentSpec {
   // The genuine accident position (measured on site, not spoofable; accident.json pos_ned_m),
   // when known. The spoofing analysis verifies the first sensors against it.
   std::optional<std::array<double, 3>> genuine_pos_ned_m;
+  std::string recorded_vehicle;  // accident.json "vehicle" ("quad", "rover"), when given
 };
 
 // Synthesised-sensor configuration (rates as the vehicle's drivers deliver them).

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "host_tools/logfile/input_file.hpp"
+
 namespace rvp::sysid {
 namespace {
 
@@ -109,13 +111,13 @@ void write_model_file(const rvp::proto::VehicleModel& p, const std::string& path
 }
 
 rvp::proto::VehicleModel read_model_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ModelFileError(path + ": cannot open");
-  std::ostringstream all;
-  all << f.rdbuf();
+  std::string bytes, error;
+  if (!rvp::logfile::read_input_file(path, "a model file (`rvplayer sysid --out`)", &bytes, &error)) {
+    throw ModelFileError(error);
+  }
   rvp::proto::VehicleModel p;
-  const bool text = path.size() > 4 && path.compare(path.size() - 4, 4, ".txt") == 0;
-  const bool ok = text ? google::protobuf::TextFormat::ParseFromString(all.str(), &p) : p.ParseFromString(all.str());
+  const bool text = rvp::logfile::is_text_model_path(path);
+  const bool ok = text ? google::protobuf::TextFormat::ParseFromString(bytes, &p) : p.ParseFromString(bytes);
   if (!ok) throw ModelFileError(path + ": not a VehicleModel (" + (text ? "text" : "binary") + " form)");
   return p;
 }

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "host_tools/logfile/input_file.hpp"
+
 namespace rvp::sysid {
 namespace {
 
@@ -130,13 +132,11 @@ ProfileTrace read_profile_trace(const std::string& path_or_dir) {
   namespace fs = std::filesystem;
   ProfileTrace t;
   t.path = fs::is_directory(path_or_dir) ? (fs::path(path_or_dir) / "profile.csv").string() : path_or_dir;
-  std::ifstream f(t.path, std::ios::binary);
-  if (!f) {
-    throw std::runtime_error(t.path + ": cannot open (fly the profile with `rvplayer fly SCENARIO --out DIR --profile-trace`)");
+  std::string bytes, error;
+  if (!rvp::logfile::read_input_file(t.path, "a profile trace (fly the profile with `rvplayer fly SCENARIO --out DIR --profile-trace`)",
+                                     &bytes, &error)) {
+    throw std::runtime_error(error);
   }
-  std::ostringstream all;
-  all << f.rdbuf();
-  const std::string bytes = all.str();
   t.sha256 = sha256_of(bytes);
 
   size_t pos = 0;

@@ -83,7 +83,7 @@ TEST(AccidentJson, LongTokensAndRunsOfSpaceAreReadWithoutRecursion) {
   EXPECT_NE(e.find("\"accident\": expected true or false"), std::string::npos) << e.substr(0, 200);
   AccidentSpec s;
   const std::string space(200000, ' ');
-  parse_accident_json("{\"kind\":" + space + "\"" + std::string(200000, 'k') + "\", \"pos_ned_m\": [" + space + "1," +
+  parse_accident_json("{\"accident\": true, \"kind\":" + space + "\"" + std::string(200000, 'k') + "\", \"pos_ned_m\": [" + space + "1," +
                           space + "2 ,3" + space + "], \"t_s\":" + space + "4.5}",
                       "a.json", &s);
   EXPECT_EQ(s.recorded_kind.size(), 200000u);
@@ -91,6 +91,31 @@ TEST(AccidentJson, LongTokensAndRunsOfSpaceAreReadWithoutRecursion) {
   EXPECT_EQ((*s.genuine_pos_ned_m)[1], 2.0);
   EXPECT_EQ((*s.genuine_pos_ned_m)[2], 3.0);
   EXPECT_EQ(s.recorded_t_s, 4.5);
+}
+
+// A file that would leave the record silently unset is refused, naming the file: one cut short
+// (keys after the cut would just be "absent"), one that never says whether the accident happened
+// (another JSON file), and a directory (which reads as empty).
+TEST(AccidentJson, TruncatedOrForeignFilesAreRefused) {
+  const std::string whole = kFlown;
+  std::string e = error_of(whole.substr(0, 60));
+  EXPECT_NE(e.find("site/accident.json: not a complete JSON object"), std::string::npos) << e;
+  e = error_of(R"({"scenario": "quad_square", "flown_s": 75.0})");
+  EXPECT_NE(e.find("site/accident.json: no \"accident\" key"), std::string::npos) << e;
+  EXPECT_NE(error_of("").find("not a complete JSON object"), std::string::npos);
+  AccidentSpec s;
+  try {
+    read_accident_json("/tmp", &s);
+    ADD_FAILURE() << "a directory was read as an accident.json";
+  } catch (const std::runtime_error& x) {
+    EXPECT_NE(std::string(x.what()).find("/tmp: is a directory"), std::string::npos) << x.what();
+  }
+}
+
+TEST(AccidentJson, RecordsTheVehicleTheFlightWasFlownWith) {
+  AccidentSpec s;
+  parse_accident_json(R"({"vehicle": "rover", "accident": false})", "a.json", &s);
+  EXPECT_EQ(s.recorded_vehicle, "rover");
 }
 
 }  // namespace

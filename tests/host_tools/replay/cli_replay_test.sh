@@ -2,7 +2,10 @@
 # The argument checks of `rvplayer replay` and `rvplayer fly --model` that need a real log and
 # model (a rover's: 50 Hz, so this stays under a second): a --set-threshold the autopilot would
 # refuse, a negative --extra and a model of the other vehicle type are refused with exit status 2 /
-# 1 and a message saying why; --sync-every 0 replays without synchronisation, as --no-sync.
+# 1 and a message saying why; --sync-every 0 replays without synchronisation, as --no-sync;
+# inputs of the wrong kind (a directory, the other vehicle's scenario, an accident.json cut short)
+# are named with what was expected; the model's text form is read; diagnose refuses a collision
+# without the site's map and an unusable --out before replaying.
 # Registered in ctest as host_tools_replay_cli.
 # usage: cli_replay_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
 set -eu
@@ -51,4 +54,32 @@ grep -qF "threshold{CRASH_ANGLE=40}" "$WORK/r5.out" || fail "CRASH_ANGLE=40 not 
 "$RVP" replay "$LOG" --model "$WORK/rover.model" --no-sync --out "$WORK/ns" > "$WORK/ns.out"
 grep -qF "replay [sync=off]" "$WORK/s0.out" || fail "--sync-every 0 is not sync=off: $(cat "$WORK/s0.out")"
 cmp -s "$WORK/s0/replay.csv" "$WORK/ns/replay.csv" || fail "--sync-every 0 and --no-sync replay differently"
+
+# Inputs that are not what they should be are named with what was expected: a directory for a
+# log (the stream library said "basic_filebuf::underflow error", naming no file), the scenario
+# of the other vehicle, an accident.json cut short (it read as "nothing recorded").
+expect_status log_is_dir 1 "$WORK: is a directory, expected an on-board log" "$RVP" log dump "$WORK"
+expect_status model_is_dir 1 "$WORK: is a directory, expected a model file" \
+  "$RVP" replay "$LOG" --model "$WORK" --out "$WORK/r6"
+expect_status other_vehicle_site 1 "a quad scenario, but $LOG is a rover log" \
+  "$RVP" replay "$LOG" --model "$WORK/rover.model" --scenario "$SC/quad_straight.txtpb" --out "$WORK/r7"
+head -c 60 "$WORK/flight/accident.json" > "$WORK/cut.json"
+expect_status cut_accident 1 "$WORK/cut.json: not a complete JSON object" \
+  "$RVP" replay "$LOG" --model "$WORK/rover.model" --accident "$WORK/cut.json" --out "$WORK/r8"
+# The text form sysid writes next to the model (FILE.txt) is a model too.
+"$RVP" replay "$LOG" --model "$WORK/rover.model.txt" --out "$WORK/r9" > "$WORK/r9.out" \
+  || fail "the model's text form was refused: $(cat "$WORK/r9.out")"
+
+# diagnose: a collision with a person needs the site's map (without it the replay never meets
+# the person and the verdict blamed the wind), and an --out that cannot be a directory is
+# refused before the replays, not after.
+"$RVP" fly "$SC/attacks/c01_rover_crash_check.txtpb" --model "$WORK/rover.model" --quiet --out "$WORK/c01" >/dev/null
+grep -q '"kind": "collision"' "$WORK/c01/accident.json" || fail "c01 flown without its collision"
+expect_status no_site_map 1 "give --scenario FILE" \
+  "$RVP" diagnose "$WORK/c01/onboard.rvlog" --model "$WORK/rover.model" --out "$WORK/d1"
+: > "$WORK/not_a_dir"
+expect_status out_is_file 1 "--out $WORK/not_a_dir: cannot create the report directory" \
+  "$RVP" diagnose "$WORK/c01/onboard.rvlog" --model "$WORK/rover.model" \
+  --scenario "$SC/attacks/c01_rover_crash_check.txtpb" --out "$WORK/not_a_dir"
+grep -q "replays" "$WORK/out_is_file.err" && fail "diagnose ran its replays before refusing --out"
 echo "cli_replay_test: ok"

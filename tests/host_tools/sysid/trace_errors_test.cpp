@@ -86,7 +86,8 @@ TEST(ProfileTraceErrors, NotAProfileTraceIsNamed) {
   const std::string e = error_of(write_temp("truth.csv", "t_s,pos_n_m\n0,0\n"));
   EXPECT_NE(e.find(":1: expected the header '# rvp_profile_trace"), std::string::npos) << e;
   const std::string missing = error_of("/nonexistent/profile.csv");
-  EXPECT_NE(missing.find("cannot open"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("/nonexistent/profile.csv: no such file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("--profile-trace"), std::string::npos) << missing;
 }
 
 TEST(ProfileTraceErrors, TooShortProfileIsRefused) {
