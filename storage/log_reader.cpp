@@ -10,6 +10,7 @@ Status LogReader::open() noexcept {
     return st;
   }
   next_seq_ = d_.extent.first_seq;
+  pending_cut_ = false;
   offset_ = 0;
   end_ = 0;
   opened_ = true;
@@ -46,6 +47,15 @@ Status LogReader::next(RecordView* out) noexcept {
       d_.sectors_skipped++;
       offset_ = end_ = 0;
       continue;
+    }
+    // A cut sector followed by more of its own boot was not cut by a power loss (the writer
+    // continues in a new sector only after a mount, with a new boot id): its lost tail is damage.
+    if (pending_cut_ && info.header.boot_id == header_.boot_id) {
+      d_.cut_elsewhere++;
+    }
+    pending_cut_ = !info.tail_clean;
+    if (pending_cut_) {
+      d_.sectors_cut++;
     }
     header_ = info.header;
     offset_ = kHeaderBytes;

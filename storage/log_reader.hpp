@@ -26,6 +26,11 @@ struct LogReaderDiagnostics {
   LogExtent extent;
   uint32_t sectors_read;
   uint32_t sectors_skipped;  // invalid header or wrong sequence number inside the window
+  // Valid sectors with bytes after their last valid commit (SectorInfo::tail_clean false): records
+  // there are not returned. One per power-up's last sector is a write cut by power loss; any other
+  // is damage inside the sector.
+  uint32_t sectors_cut;
+  uint32_t cut_elsewhere;  // of those, the ones followed by a later sector of the same boot
   uint32_t records;
 };
 
@@ -49,6 +54,7 @@ class LogReader {
   uint8_t sector_[kSectorBytes];
   LogReaderDiagnostics d_{};
   SectorHeader header_{};
+  bool pending_cut_{false};  // the last sector read had a cut tail
   uint64_t next_seq_{0};
   uint32_t offset_{0};
   uint32_t end_{0};

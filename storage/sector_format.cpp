@@ -79,6 +79,10 @@ SectorInfo parse_sector(const uint8_t* sector) noexcept {
     off += vb + len;
     ++records;
   }
+  info.tail_clean = true;
+  for (uint32_t i = info.committed_end; i < kSectorBytes; ++i) {
+    info.tail_clean = info.tail_clean && sector[i] == kPadByte;
+  }
   return info;
 }
 

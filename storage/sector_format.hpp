@@ -38,6 +38,9 @@ struct SectorInfo {
   SectorHeader header;
   uint16_t committed_records;  // records before the last valid commit item
   uint16_t committed_end;      // byte offset just past that commit item (kHeaderBytes if none)
+  // Every byte after committed_end is padding: nothing was written there that no commit covers.
+  // False after a write cut by power loss (expected in a power-up's last sector) or damage.
+  bool tail_clean;
 };
 
 inline void put_u16(uint8_t* p, uint16_t v) noexcept {

@@ -57,7 +57,20 @@ void print_recovery(const rvp::logfile::LogFile& log, std::ostream& out) {
   out << "# " << log.path << ": " << s.records << " records in " << s.sectors_read << " sectors";
   if (s.sectors_skipped != 0) out << ", " << s.sectors_skipped << " corrupt or stale sectors rejected";
   if (s.undecodable != 0) out << ", " << s.undecodable << " undecodable records skipped";
+  if (s.cut_damaged != 0) out << ", " << s.cut_damaged << " sectors damaged after a commit (their later records lost)";
+  const uint32_t power_cuts = s.sectors_cut - s.cut_damaged;
+  if (power_cuts != 0) out << ", " << power_cuts << " write(s) cut by power loss (uncommitted records lost, as expected)";
   out << "\n";
+}
+
+// Damage exits 1; the line says why on stderr, whatever went to stdout.
+int recovery_status(const rvp::logfile::LogFile& log) {
+  const auto& s = log.stats;
+  if (s.sectors_skipped == 0 && s.undecodable == 0 && s.cut_damaged == 0) return kExitOk;
+  std::cerr << "rvplayer log: " << log.path << " is damaged: " << s.sectors_skipped << " sectors rejected, "
+            << s.cut_damaged << " cut short inside a power-up, " << s.undecodable
+            << " undecodable records (exit status 1; every record shown was recovered intact)\n";
+  return kExitFailure;
 }
 
 int dump(const std::string& path, bool json, const rvp::logfile::LoadOptions& load) {
@@ -76,7 +89,7 @@ int dump(const std::string& path, bool json, const rvp::logfile::LoadOptions& lo
     }
   }
   if (json) print_recovery(log, std::cerr);
-  return log.stats.sectors_skipped != 0 || log.stats.undecodable != 0 ? kExitFailure : kExitOk;
+  return recovery_status(log);
 }
 
 int stats(const std::string& path, const rvp::logfile::LoadOptions& load) {
@@ -131,7 +144,7 @@ int stats(const std::string& path, const rvp::logfile::LoadOptions& load) {
   std::printf("\nrate over time (10 s bins, B/s):");
   for (const auto& [bin, b] : bytes_per_bin) std::printf(" %llus:%.0f", static_cast<unsigned long long>(bin * 10), d(b) / 10.0);
   std::printf("\n");
-  return log.stats.sectors_skipped != 0 || log.stats.undecodable != 0 ? kExitFailure : kExitOk;
+  return recovery_status(log);
 }
 
 int log_run(const std::vector<std::string>& args) {

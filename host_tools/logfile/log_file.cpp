@@ -103,6 +103,8 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
   const auto& d = reader.diagnostics();
   log.stats.sectors_read = d.sectors_read;
   log.stats.sectors_skipped = d.sectors_skipped;
+  log.stats.sectors_cut = d.sectors_cut;
+  log.stats.cut_damaged = d.cut_elsewhere;
   log.stats.records = index;
   if (d.sectors_read == 0) throw LogFileError(name + ": not a log (no valid log sector found)");
   log.boot_id = select_boot(log.power_ups, opt, name);

@@ -43,6 +43,11 @@ struct LogLoadStats {
   uint32_t sectors_total = 0;
   uint32_t sectors_read = 0;     // sectors read in the log window (sectors_skipped included)
   uint32_t sectors_skipped = 0;  // corrupt or stale sectors rejected by the store's recovery
+  // Valid sectors whose tail after the last valid commit is not padding (records there lost):
+  // cut_damaged of them inside a power-up (damage), the rest a power-up's last sector (a write
+  // cut by power loss, which the store's recovery expects).
+  uint32_t sectors_cut = 0;
+  uint32_t cut_damaged = 0;
   uint64_t records = 0;          // records recovered
   uint64_t undecodable = 0;      // recovered records libprotobuf could not parse
   uint32_t boots = 0;            // Boot records (one per power-up)

@@ -9,6 +9,7 @@
 
 #include "storage/log_reader.hpp"
 #include "storage/ram_block_device.hpp"
+#include "storage/sector_format.hpp"
 
 namespace {
 
@@ -229,11 +230,47 @@ TEST(LogStore, ReaderSkipsACorruptSectorAndRejectsItsRecords) {
   LogReaderDiagnostics d{};
   const auto got = read_all(m.dev, &d);
   EXPECT_EQ(got.size(), 8u);  // sector 1's four records are rejected (its only commit fails)
+  // ... and said to be lost: its header is valid, its tail is not padding, and sector 2 of the
+  // same boot follows, so no power cut explains it.
+  EXPECT_EQ(d.sectors_skipped, 0u);
+  EXPECT_EQ(d.sectors_cut, 1u);
+  EXPECT_EQ(d.cut_elsewhere, 1u);
   m.image[512 + 200] ^= 0x01;
   m.image[512 + 9] ^= 0x40;  // sector 1's header (seq)
   const auto got2 = read_all(m.dev, &d);
   EXPECT_EQ(got2.size(), 8u);
   EXPECT_EQ(d.sectors_skipped, 1u);
+}
+
+// A power cut mid-write leaves bytes no commit covers in the boot's last sector: counted as cut,
+// not as damage, before and after the next boot appends (a reader that called every torn tail
+// damage would flag every card that lost power; one that called none hid damaged sectors).
+TEST(LogStore, AWriteCutByPowerLossIsNotCalledDamage) {
+  Medium m(16, 1);
+  StaticLogStore<1> store(m.dev, LogStoreConfig{});
+  ASSERT_EQ(store.mount(), Status::kOk);
+  const auto r = rec(7, 100);
+  for (int i = 0; i < 6; ++i) {  // sector 0 full (4 records), sector 1 holding 2
+    ASSERT_EQ(store.append(r.data(), 100), Status::kOk);
+  }
+  ASSERT_EQ(store.sync(), Status::kOk);
+  LogReaderDiagnostics d{};
+  ASSERT_EQ(read_all(m.dev, &d).size(), 6u);
+  EXPECT_EQ(d.sectors_cut, 0u) << "a synced log has no cut sector";
+  // The third record's write lands torn in sector 1, after its last commit.
+  const uint32_t end = parse_sector(&m.image[512]).committed_end;
+  ASSERT_LT(end + 60u, 512u);
+  for (uint32_t i = 0; i < 60u; ++i) m.image[512 + end + i] = static_cast<uint8_t>(0x40 + i);
+  EXPECT_EQ(read_all(m.dev, &d).size(), 6u);
+  EXPECT_EQ(d.sectors_cut, 1u);
+  EXPECT_EQ(d.cut_elsewhere, 0u);
+  StaticLogStore<1> next_boot(m.dev, LogStoreConfig{});
+  ASSERT_EQ(next_boot.mount(), Status::kOk);
+  ASSERT_EQ(next_boot.append(r.data(), 100), Status::kOk);
+  ASSERT_EQ(next_boot.sync(), Status::kOk);
+  EXPECT_EQ(read_all(m.dev, &d).size(), 7u);
+  EXPECT_EQ(d.sectors_cut, 1u);
+  EXPECT_EQ(d.cut_elsewhere, 0u) << "the next sector is another boot's: the cut was the power loss";
 }
 
 TEST(LogStore, IoErrorKeepsDataForRetry) {

@@ -70,6 +70,15 @@ expect_status cut_accident 1 "$WORK/cut.json: not a complete JSON object" \
 "$RVP" replay "$LOG" --model "$WORK/rover.model.txt" --out "$WORK/r9" > "$WORK/r9.out" \
   || fail "the model's text form was refused: $(cat "$WORK/r9.out")"
 
+# A damaged sector inside the flight is reported (exit 1, a line on stderr), not passed over as a
+# clean log with fewer records.
+cp "$LOG" "$WORK/damaged.rvlog"
+byte=$(od -An -tu1 -j5000 -N1 "$LOG" | tr -d ' ')
+printf "\\$(printf %o $(( (byte + 1) % 256 )))" | dd of="$WORK/damaged.rvlog" bs=1 seek=5000 conv=notrunc 2>/dev/null
+cmp -s "$LOG" "$WORK/damaged.rvlog" && fail "the byte at 5000 was not changed"
+expect_status damaged_log 1 "damaged.rvlog is damaged" "$RVP" log stats "$WORK/damaged.rvlog"
+"$RVP" log stats "$LOG" > "$WORK/clean_stats.out" 2>&1 || fail "the undamaged log is called damaged: $(cat "$WORK/clean_stats.out")"
+
 # diagnose: a collision with a person needs the site's map (without it the replay never meets
 # the person and the verdict blamed the wind), and an --out that cannot be a directory is
 # refused before the replays, not after.
