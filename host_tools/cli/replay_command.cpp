@@ -5,6 +5,7 @@
 
 #include "host_tools/cli/command.hpp"
 #include "host_tools/cli/log_input_loading.hpp"
+#include "host_tools/forensics/diagnosis.hpp"
 #include "host_tools/replay/log_replay_input.hpp"
 #include "host_tools/replay/replay_output.hpp"
 #include "host_tools/replay/replayer.hpp"
@@ -51,7 +52,9 @@ void replay_help(std::ostream& out) {
          "                          diagnosis' what-ifs do, e.g. with --extra 10 and an accident\n"
          "                          in the log, no disturbance is held past the log's end)\n"
          "  --variant NAME          controller-code variant: no_crash_check, crash_check_angle_only\n"
-         "  --extra S               keep replaying S seconds past the end of the log\n"
+         "  --extra S               keep replaying S seconds past the end of the log (default 2, as\n"
+         "                          the diagnosis: a log ends at its accident, and a replay meeting it\n"
+         "                          a few ticks later must not run out of log first; 0 stops there)\n"
          "  --list-events           print the replay events with their numbers and exit\n\n"
          "exit status: 0 replayed, 1 bad log/model/scenario or I/O error, 2 usage error\n\n"
          "examples:\n"
@@ -74,6 +77,7 @@ int replay_run(const std::vector<std::string>& args) {
   bool list = false;
   rvp::replay::ReplayPolicy policy;
   rvp::replay::ReplayOptions options;
+  options.extra_s = rvp::forensics::diagnosis_replay_options().extra_s;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
