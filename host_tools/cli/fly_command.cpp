@@ -87,8 +87,9 @@ int fly_run(const std::vector<std::string>& args) {
   for (int id : opt.disabled_events) {
     if (id >= sc.event_size()) {
       throw UsageError{"--disable-event " + std::to_string(id) + ": the scenario has " +
-                       std::to_string(sc.event_size()) + " events (0.." +
-                       std::to_string(sc.event_size() - 1) + ")"};
+                       (sc.event_size() == 0 ? std::string("no events")
+                                             : std::to_string(sc.event_size()) + " events (0.." +
+                                                   std::to_string(sc.event_size() - 1) + ")")};
     }
   }
   for (int id : opt.disabled_gusts) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +34,8 @@ class CollectingErrors final : public google::protobuf::io::ErrorCollector {
   int column_ = 0;
   std::string message_;
 };
+
+constexpr double kMaxWaypointRange_m = 50000.0;
 
 [[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& what) {
   throw ScenarioError(source + ": field '" + field + "': " + what);
@@ -93,6 +96,53 @@ std::string field_before(const std::string& text, int line, int column) {
   return row.substr(begin, end - begin);
 }
 
+// Where the parser saw the field a validation error names ("mission.waypoint[2].north_m"), as
+// "line:column: " (1-based), or "" when the path is not in the text (a field left at its
+// default) or cannot be followed.
+std::string location_of(const std::string& path, const google::protobuf::TextFormat::ParseInfoTree& root) {
+  const google::protobuf::Descriptor* d = rvp::proto::Scenario::descriptor();
+  const google::protobuf::TextFormat::ParseInfoTree* tree = &root;
+  size_t pos = 0;
+  while (tree != nullptr && d != nullptr && pos <= path.size()) {
+    const size_t dot = std::min(path.find('.', pos), path.size());
+    std::string part = path.substr(pos, dot - pos);
+    int index = -1;
+    const size_t bracket = part.find('[');
+    if (bracket != std::string::npos) {
+      index = std::atoi(part.c_str() + bracket + 1);
+      part.resize(bracket);
+    }
+    const google::protobuf::FieldDescriptor* f = d->FindFieldByName(part);
+    if (f == nullptr) return "";
+    if (f->is_repeated() && index < 0) index = 0;  // the repeated field as a whole: its first entry
+    if (dot == path.size()) {
+      const google::protobuf::TextFormat::ParseLocation at = tree->GetLocation(f, index);
+      if (at.line < 0) return "";
+      return std::to_string(at.line + 1) + ":" + std::to_string(at.column + 1) + ": ";
+    }
+    tree = tree->GetTreeForNested(f, index);
+    d = f->message_type();
+    pos = dot + 1;
+  }
+  return "";
+}
+
+// libprotobuf places an unknown enum value's error at the token after it (past blank lines): the
+// value's own first occurrence is where the user has to look.
+void place_at_value(const std::string& text, const std::string& message, int* line, int* column) {
+  const std::string tag = "enumeration value of \"";
+  const size_t at = message.find(tag);
+  if (at == std::string::npos) return;
+  const size_t close = message.find('"', at + tag.size());
+  if (close == std::string::npos) return;
+  const std::string value = message.substr(at + tag.size(), close - at - tag.size());
+  const size_t where = value.empty() ? std::string::npos : text.find(value);
+  if (where == std::string::npos) return;
+  *line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(where), '\n'));
+  const size_t line_start = text.rfind('\n', where);
+  *column = static_cast<int>(line_start == std::string::npos ? where : where - line_start - 1);
+}
+
 }  // namespace
 
 rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::string& source_name) {
@@ -100,7 +150,10 @@ rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::str
   google::protobuf::TextFormat::Parser parser;
   CollectingErrors errors;
   parser.RecordErrorsTo(&errors);
+  google::protobuf::TextFormat::ParseInfoTree locations;
+  parser.WriteLocationsTo(&locations);
   if (!parser.ParseFromString(text, &s)) {
+    place_at_value(text, errors.message_, &errors.line_, &errors.column_);
     std::ostringstream os;
     os << source_name << ":" << (errors.line_ + 1) << ":" << (errors.column_ + 1) << ": ";
     // Name the field whose value failed, from the source line (the parser says only "Expected
@@ -110,7 +163,18 @@ rvp::proto::Scenario parse_scenario_text(const std::string& text, const std::str
     os << (errors.has_error_ ? errors.message_ : std::string("parse error"));
     throw ScenarioError(os.str());
   }
-  validate_scenario(s, source_name);
+  try {
+    validate_scenario(s, source_name);
+  } catch (const ScenarioError& e) {
+    // "SRC: field 'PATH': why" -> "SRC:LINE:COL: field 'PATH': why" where the text has PATH.
+    const std::string what = e.what();
+    const std::string head = source_name + ": field '";
+    if (what.rfind(head, 0) != 0) throw;
+    const size_t close = what.find('\'', head.size());
+    const std::string at = close == std::string::npos ? "" : location_of(what.substr(head.size(), close - head.size()), locations);
+    if (at.empty()) throw;
+    throw ScenarioError(source_name + ":" + at + what.substr(source_name.size() + 2));
+  }
   return s;
 }
 
@@ -140,6 +204,11 @@ void validate_scenario(const rvp::proto::Scenario& s, const std::string& src) {
     const std::string f = "mission.waypoint[" + std::to_string(i) + "]";
     check_finite(w.north_m(), src, f + ".north_m");
     check_finite(w.east_m(), src, f + ".east_m");
+    // The missions are flown in a flat-earth frame around home (and GPS positions are float32
+    // metres): beyond tens of km both stop meaning what they say.
+    if (std::abs(w.north_m()) > kMaxWaypointRange_m) fail(src, f + ".north_m", "more than 50 km from home");
+    if (std::abs(w.east_m()) > kMaxWaypointRange_m) fail(src, f + ".east_m", "more than 50 km from home");
+    if (w.alt_m() > 10000.0) fail(src, f + ".alt_m", "more than 10 km above home");
     check_non_negative(w.hold_s(), src, f + ".hold_s");
     if (s.vehicle() == rvp::proto::VEHICLE_QUAD && !(w.alt_m() > 0.5)) {
       fail(src, f + ".alt_m", "a quad waypoint needs an altitude above 0.5 m");

@@ -49,6 +49,21 @@ TEST(ScenarioLoader, SemanticErrorsNameTheFieldPath) {
   EXPECT_NE(e3.find("event[0].malicious"), std::string::npos) << e3;
 }
 
+// A value the checks refuse is placed where the user wrote it (file:line:column), not only named
+// by its path; one the parser refuses is placed at the value, not at the next token.
+TEST(ScenarioLoader, RefusedValuesAreLocatedWhereTheyWereWritten) {
+  std::string e = error_of("name: \"x\"\nvehicle: VEHICLE_QUAD\nduration_s: -5\nmission { waypoint { alt_m: 5 } }\n");
+  EXPECT_NE(e.find("bad.txtpb:3:1: field 'duration_s': must be in (0, 86400]"), std::string::npos) << e;
+  e = error_of("vehicle: VEHICLE_QUAD\nduration_s: 10\nmission {\n  waypoint { alt_m: 5 }\n  waypoint { north_m: 3e7 alt_m: 5 }\n}\n");
+  EXPECT_NE(e.find("bad.txtpb:5:14: field 'mission.waypoint[1].north_m': more than 50 km from home"), std::string::npos)
+      << e;
+  e = error_of("name: \"x\"\nvehicle: VEHICLE_BOAT\n\n\n\nduration_s: 5\n");
+  EXPECT_NE(e.find("bad.txtpb:2:10: field 'vehicle'"), std::string::npos) << e;
+  // A field left at its default has no place in the text: the path alone.
+  e = error_of("name: \"x\"\nduration_s: 5\nmission { waypoint { alt_m: 5 } }\n");
+  EXPECT_NE(e.find("bad.txtpb: field 'vehicle'"), std::string::npos) << e;
+}
+
 TEST(ScenarioLoader, EveryShippedScenarioLoads) {
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(RVP_SCENARIO_DIR)) {
