@@ -4,6 +4,7 @@
 #   rvp_onboard_log  the on-board logging stack riding along a field-simulator flight.
 add_library(rvp_logfile STATIC
   memory_block_device.cpp
+  file_image_device.cpp
   log_file.cpp
   model_file.cpp)
 target_include_directories(rvp_logfile PUBLIC ${CMAKE_SOURCE_DIR})

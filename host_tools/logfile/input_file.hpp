@@ -13,9 +13,10 @@
 
 namespace rvp::logfile {
 
-// True and the whole file in *bytes, or false and *error = "PATH: why (expected a WHAT)".
-inline bool read_input_file(const std::string& path, const std::string& what, std::string* bytes,
-                            std::string* error) {
+// True and the whole file in *bytes (a std::string or std::vector<uint8_t>: a card image is read
+// once, not copied), or false and *error = "PATH: why (expected a WHAT)".
+template <class Bytes>
+bool read_input_file(const std::string& path, const std::string& what, Bytes* bytes, std::string* error) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -32,6 +33,9 @@ inline bool read_input_file(const std::string& path, const std::string& what, st
     *error = path + ": cannot open " + what + " (permissions?)";
     return false;
   }
+  std::error_code size_ec;
+  const auto size = fs::file_size(path, size_ec);
+  if (!size_ec) bytes->reserve(static_cast<size_t>(size));
   bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (in.bad()) {
     *error = path + ": read failed (" + what + ")";

@@ -1,10 +1,11 @@
 #include "host_tools/logfile/log_file.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
-#include "host_tools/logfile/input_file.hpp"
+#include "host_tools/logfile/file_image_device.hpp"
 #include "host_tools/logfile/memory_block_device.hpp"
 #include "storage/log_reader.hpp"
 
@@ -59,13 +60,10 @@ uint32_t select_boot(const std::vector<PowerUp>& ups, const LoadOptions& opt, co
   return ups.empty() ? 0 : ups.back().boot_id;
 }
 
-}  // namespace
-
-LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& name, const LoadOptions& opt) {
+LogFile decode_medium(rvp::hal::BlockDevice& dev, uint64_t file_bytes, const std::string& name, const LoadOptions& opt) {
   LogFile log;
   log.path = name;
-  log.stats.file_bytes = image.size();
-  MemoryBlockDevice dev(image);
+  log.stats.file_bytes = file_bytes;
   log.stats.sectors_total = dev.sector_count();
   rvp::storage::LogReader reader(dev);
   if (dev.sector_count() == 0 || reader.open() != rvp::Status::kOk) {
@@ -122,11 +120,25 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
   return log;
 }
 
+}  // namespace
+
+LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& name, const LoadOptions& opt) {
+  MemoryBlockDevice dev(image);
+  return decode_medium(dev, image.size(), name, opt);
+}
+
 LogFile load_log(const std::string& path, const LoadOptions& opt) {
-  std::string text, error;
-  if (!read_input_file(path, "an on-board log (onboard.rvlog or a card image)", &text, &error)) throw LogFileError(error);
-  const std::vector<uint8_t> bytes(text.begin(), text.end());
-  return decode_log_image(bytes, path, opt);
+  std::string error;
+  if (std::filesystem::is_directory(path)) {
+    throw LogFileError(path + ": is a directory, expected an on-board log (onboard.rvlog or a card image)");
+  }
+  if (!std::filesystem::exists(path)) {
+    throw LogFileError(path + ": no such file (expected an on-board log (onboard.rvlog or a card image))");
+  }
+  // Read as the reader asks, not loaded: a card image can be the whole card (FileImageDevice).
+  FileImageDevice dev;
+  if (!dev.open(path, &error)) throw LogFileError(error);
+  return decode_medium(dev, dev.file_bytes(), path, opt);
 }
 
 LogSilence longest_silence(const LogFile& log) {

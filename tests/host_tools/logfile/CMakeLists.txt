@@ -9,3 +9,5 @@ rvp_add_gtest(host_tools_logfile_log_silence_test SOURCES log_silence_test.cpp
   LIBS rvp_logfile rvp_warnings HOST_ONLY)
 rvp_add_gtest(host_tools_logfile_power_ups_test SOURCES power_ups_test.cpp
   LIBS rvp_logfile rvp_storage rvp_platform_linux rvp_warnings HOST_ONLY)
+rvp_add_gtest(host_tools_logfile_file_image_device_test SOURCES file_image_device_test.cpp
+  LIBS rvp_logfile rvp_storage rvp_warnings HOST_ONLY)
