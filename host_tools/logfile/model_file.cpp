@@ -61,6 +61,11 @@ rvp::proto::VehicleModel read_model_file(const std::string& path) {
 }
 
 core::LoggerModel logger_model_from(const rvp::proto::VehicleModel& m) {
+  // A later format may mean something else by the same fields: read only what we know.
+  if (m.format_version() != 1u) {
+    throw ModelFileError("model file: format_version " + std::to_string(m.format_version()) +
+                         ", expected 1 (a model of `rvplayer sysid` of this version)");
+  }
   core::LoggerModel out;
   std::map<std::string, float> by_name;
   for (const auto& c : m.coefficients()) by_name[c.name()] = c.value();
@@ -81,8 +86,10 @@ core::LoggerModel logger_model_from(const rvp::proto::VehicleModel& m) {
     // A NaN E_max would make every alpha "beyond E_max" (logging at the full rate for ever) and an
     // infinite one would never raise the rate: both are damage, not a model.
     out.e_max[i] = m.e_max(static_cast<int>(i));
-    if (!std::isfinite(out.e_max[i])) {
-      throw ModelFileError("model file: e_max[" + std::to_string(i) + "] is not a finite number");
+    // 0 marks a state the vehicle's model does not predict; below 0 no deviation is "normal".
+    if (!std::isfinite(out.e_max[i]) || out.e_max[i] < 0.0f) {
+      throw ModelFileError("model file: e_max[" + std::to_string(i) + "] must be a finite number >= 0, is " +
+                           std::to_string(out.e_max[i]));
     }
   }
   if (out.model_id.assign(m.model_id().c_str()) != rvp::Status::kOk) {

@@ -16,6 +16,7 @@ namespace {
 
 rvp::proto::VehicleModel quad_file() {
   rvp::proto::VehicleModel m;
+  m.set_format_version(1);
   m.set_vehicle(rvp::proto::VEHICLE_QUAD);
   m.set_model_id("quad-test");
   for (size_t i = 0; i < core::model::QuadCoefficients::kCount; ++i) {
@@ -61,6 +62,19 @@ TEST(ModelFile, NonFiniteEmaxIsRefusedByIndex) {
   m.set_e_max(7, std::numeric_limits<float>::infinity());
   const std::string e = error_of(m);
   EXPECT_NE(e.find("e_max[7]"), std::string::npos) << e;
+}
+
+TEST(ModelFile, NegativeEmaxAndAnotherFormatVersionAreRefused) {
+  rvp::proto::VehicleModel m = quad_file();
+  m.set_e_max(3, -1.0f);
+  std::string e = error_of(m);
+  EXPECT_NE(e.find("e_max[3] must be a finite number >= 0"), std::string::npos) << e;
+  m = quad_file();
+  m.set_e_max(3, 0.0f);  // a state the model does not predict
+  EXPECT_EQ(error_of(m), "");
+  m.set_format_version(2);
+  e = error_of(m);
+  EXPECT_NE(e.find("format_version 2, expected 1"), std::string::npos) << e;
 }
 
 TEST(ModelFile, DamagedCoefficientFailsTheDigest) {
