@@ -1,4 +1,5 @@
 // rvplayer profile: score an identified model on profile traces (fit report + residual plots).
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -44,6 +45,16 @@ int profile_run(const std::vector<std::string>& args) {
   if (model_path.empty()) throw UsageError{"missing --model FILE"};
   if (paths.empty()) throw UsageError{"missing PROFILE (a directory from `rvplayer fly --profile-trace`)"};
   try {
+    // The plots come after the scoring: a prefix they cannot be written under is said first.
+    const std::filesystem::path prefix(plots.empty() ? model_path + ".profile" : plots);
+    if (prefix.has_parent_path()) {
+      std::error_code ec;
+      std::filesystem::create_directories(prefix.parent_path(), ec);
+      if (ec || !std::filesystem::is_directory(prefix.parent_path())) {
+        throw std::runtime_error("--plots " + prefix.string() + ": cannot create " + prefix.parent_path().string() +
+                                 (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+      }
+    }
     const rvp::proto::VehicleModel file = rvp::sysid::read_model_file(model_path);
     const rvp::core::model::IdentifiedModel m = rvp::sysid::to_identified_model(file, model_path);
     const rvp::sysid::ProfileOutcome o = rvp::sysid::run_profile(m, paths);

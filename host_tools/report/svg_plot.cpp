@@ -1,8 +1,10 @@
 #include "host_tools/report/svg_plot.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -94,7 +96,7 @@ std::string svg_stack(const std::vector<std::string>& plots, int width_px, int h
 void write_text_file(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   f.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!f) throw std::runtime_error(path + ": write failed");
+  if (!f) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
 
 }  // namespace rvp::report

@@ -65,4 +65,17 @@ expect_rejected corrupt "$WORK/corrupt" "corrupt/profile.csv"
 mkdir -p "$WORK/short"
 head -n 102 "$WORK/steps1/profile.csv" > "$WORK/short/profile.csv"
 expect_rejected too-short "$WORK/short" "profile too short"
+# --plots under a directory that does not exist yet: created; under a file: refused before the
+# scoring, saying why (it printed the scores, then "write failed").
+"$RVP" profile --model "$WORK/a/rover.model" "$WORK/turns101" --plots "$WORK/new/dir/p" > "$WORK/plots.txt" \
+  || fail "profile --plots into a new directory exited $?"
+ls "$WORK/new/dir/"p_*.svg >/dev/null 2>&1 || fail "no plot written under the new directory"
+: > "$WORK/a_file"
+set +e
+"$RVP" profile --model "$WORK/a/rover.model" "$WORK/turns101" --plots "$WORK/a_file/p" > "$WORK/plots_bad.out" 2> "$WORK/plots_bad.err"
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "--plots under a file: exit $rc, expected 1"
+grep -q "cannot create $WORK/a_file" "$WORK/plots_bad.err" || fail "--plots under a file: $(cat "$WORK/plots_bad.err")"
+[ ! -s "$WORK/plots_bad.out" ] || fail "--plots under a file: scores printed before the refusal"
 echo "cli_sysid_test: ok"
