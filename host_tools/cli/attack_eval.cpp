@@ -31,12 +31,12 @@
 #include <vector>
 
 #include "host_tools/cli/attack_eval.hpp"
+#include "host_tools/cli/bench_inputs.hpp"
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
 #include "host_tools/forensics/diagnosis.hpp"
 #include "host_tools/forensics/mayday_baseline.hpp"
 #include "host_tools/forensics/software_sensor_baseline.hpp"
-#include "host_tools/logfile/model_file.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
 
 namespace rvp::cli {
@@ -174,7 +174,7 @@ void print_row(const std::string& kind, const char* method, const KindRow& r) {
 }
 
 int attack_eval(const std::vector<std::string>& args) {
-  std::string suite = "scenarios/attacks", quad_model, rover_model;
+  std::string suite = default_scenario_dir() + "/attacks", quad_model, rover_model;
   for (size_t i = 1; i < args.size(); ++i) {
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size()) throw UsageError{args[i] + " needs a value"};
@@ -186,10 +186,12 @@ int attack_eval(const std::vector<std::string>& args) {
     else throw UsageError{"unknown option '" + args[i] + "'"};
   }
   if (quad_model.empty() || rover_model.empty()) throw UsageError{"eval attacks needs --quad-model and --rover-model"};
-  const rvp::core::LoggerModel quad = rvp::logfile::load_model_file(quad_model);
-  const rvp::core::LoggerModel rover = rvp::logfile::load_model_file(rover_model);
+  const rvp::core::LoggerModel quad = load_model_for("--quad-model", quad_model, true);
+  const rvp::core::LoggerModel rover = load_model_for("--rover-model", rover_model, false);
 
-  if (!std::filesystem::is_directory(suite)) throw std::runtime_error("suite '" + suite + "' is not a directory");
+  if (!std::filesystem::is_directory(suite)) {
+    throw std::runtime_error("suite '" + suite + "' is not a directory (--suite DIR names another)");
+  }
   std::vector<std::filesystem::path> files;
   for (const auto& f : std::filesystem::directory_iterator(suite)) {
     if (f.path().extension() == ".txtpb") files.push_back(f.path());

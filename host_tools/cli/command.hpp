@@ -31,5 +31,11 @@ struct UsageError {
 uint64_t parse_u64(const std::string& option, const std::string& value);
 int parse_int(const std::string& option, const std::string& value);
 double parse_double(const std::string& option, const std::string& value);
+// For counts where 0 has no meaning (--runs, --threads): rejected rather than quietly read as 1 or
+// as "every core", so the user learns the run was not what they typed.
+int parse_int_at_least(const std::string& option, const std::string& value, int min);
+// For wind speeds: a negative one is no wind a simulator can fly (log-size used -1 internally as
+// "the scenario's own wind" and showed 0.0; replay-accuracy printed a row for it).
+double parse_wind_mps(const std::string& option, const std::string& value);
 
 }  // namespace rvp::cli

@@ -1,7 +1,9 @@
 #include "host_tools/cli/command.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <string>
 
 namespace rvp::cli {
 
@@ -45,6 +47,24 @@ double parse_double(const std::string& option, const std::string& value) {
   const double v = std::strtod(value.c_str(), &end);
   if (errno != 0 || end == value.c_str() || *end != '\0') {
     throw UsageError{option + " needs a number, got '" + value + "'"};
+  }
+  return v;
+}
+
+int parse_int_at_least(const std::string& option, const std::string& value, int min) {
+  const std::string expected = option + ": expected an integer >= " + std::to_string(min) + ", got '" + value + "'";
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(value.c_str(), &end, 10);
+  if (value.empty() || errno != 0 || end == value.c_str() || *end != '\0' || v < min) throw UsageError{expected};
+  if (v > 1000000) throw UsageError{option + " is out of range: '" + value + "'"};
+  return static_cast<int>(v);
+}
+
+double parse_wind_mps(const std::string& option, const std::string& value) {
+  const double v = parse_double(option, value);
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw UsageError{option + ": expected a wind speed >= 0 m/s, got '" + value + "'"};
   }
   return v;
 }

@@ -33,7 +33,7 @@ void diagnose_help(std::ostream& out) {
          "  --accident FILE  accident.json (default: accident.json next to LOG, if present)\n"
          "  --boot ID        the power-up to read when the card holds several (`rvplayer log stats`\n"
          "                   lists them; default: the last that armed)\n"
-         "  --threads N      parallel replays (default 2)\n"
+         "  --threads N      parallel replays, N >= 1 (default 2)\n"
          "  --seed N         search seed (default 1)\n"
          "  --max-replays N  replay budget of the what-if search (default 300): no generation starts\n"
          "                   once N distinct replays are done; the first one (each recorded event and\n"
@@ -59,7 +59,7 @@ int diagnose_run(const std::vector<std::string>& args) {
     else if (a == "--scenario") scenario_path = value();
     else if (a == "--accident") accident_path = value();
     else if (a == "--boot") load = parse_boot_option(a, value());
-    else if (a == "--threads") opt.threads = static_cast<unsigned>(parse_int(a, value()));
+    else if (a == "--threads") opt.threads = static_cast<unsigned>(parse_int_at_least(a, value(), 1));
     else if (a == "--seed") opt.seed = parse_u64(a, value());
     else if (a == "--max-replays") opt.max_replays = static_cast<size_t>(parse_int(a, value()));
     else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option '" + a + "'"};

@@ -13,6 +13,7 @@
 
 #include "host_tools/cli/command.hpp"
 #include "host_tools/cli/attack_eval.hpp"
+#include "host_tools/cli/bench_inputs.hpp"
 #include "host_tools/cli/log_size_bench.hpp"
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
@@ -52,21 +53,25 @@ void eval_help(std::ostream& out) {
   out << "usage: rvplayer eval sim-speed [--runs N] [--scenario FILE]\n\n"
          "Benchmarks (not tests; timings depend on the machine).\n"
          "  sim-speed   flies a 400 Hz quad scenario (default: built-in 120 s square mission in light\n"
-         "              wind) N times (default 5) on one core without writing outputs, and reports\n"
+         "              wind) N >= 1 times (default 5) on one core without writing outputs, and reports\n"
          "              simulated seconds per CPU second (and per wall second) for each run, medians.\n"
          "              Goal: >= 1000x real time.\n\n"
          "example: rvplayer eval sim-speed --runs 7\n\n";
   out << "usage: rvplayer eval log-size --model FILE [--runs N] [--wind MPS]... [--raw-with state|disturbance|both]\n"
          "                              [--verbose] [--pred-err] [--oracle-state] SCENARIO...\n"
          "  log-size    bytes per flight-hour of the on-board log and reduction vs naive full-rate\n"
-         "              logging (median of N seeds), bytes per record kind, alpha histogram (--verbose),\n"
-         "              the state that drives alpha (--pred-err). Same as `rvplayer log size-bench`.\n"
+         "              logging (median of N >= 1 seeds, default 3), bytes per record kind, alpha\n"
+         "              histogram (--verbose), the state that drives alpha (--pred-err). --wind MPS\n"
+         "              (>= 0, repeatable) overrides the scenarios' wind; the model must be of the\n"
+         "              scenarios' vehicle. Same as `rvplayer log size-bench`.\n"
          "              --oracle-state hands the logger the simulator's ground-truth state instead of\n"
          "              the estimate (the autopilot still flies on its estimate): a bound showing how\n"
          "              much of the sample rate is the model's own error, with no estimator noise.\n\n";
-  out << "  attacks     the attack suite (scenarios/attacks, --suite DIR) flown and diagnosed: Table VIII\n"
-         "              per kind (TP/FP/FN, start-time error, replays, wall time); needs --quad-model\n"
-         "              and --rover-model\n\n";
+  out << "usage: rvplayer eval attacks --quad-model FILE --rover-model FILE [--suite DIR]\n"
+         "  attacks     the attack suite flown and diagnosed: Table VIII per kind (TP/FP/FN, start-time\n"
+         "              error, replays, wall time); --quad-model and --rover-model are identified\n"
+         "              models of those vehicles; --suite DIR holds the cases (*.txtpb; default:\n"
+         "              " << default_scenario_dir() << "/attacks)\n\n";
   replay_benchmark_help(out);
 }
 
@@ -87,7 +92,7 @@ int eval_run(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw UsageError{args[i] + " needs a value"};
       return args[++i];
     };
-    if (args[i] == "--runs") runs = std::max(1, parse_int("--runs", value()));
+    if (args[i] == "--runs") runs = parse_int_at_least("--runs", value(), 1);
     else if (args[i] == "--scenario") file = value();
     else throw UsageError{"unknown option '" + args[i] + "'"};
   }

@@ -7,6 +7,7 @@
 
 #include "core/logger/record_builder.hpp"
 #include "core/proto/log_encoder.hpp"
+#include "host_tools/cli/bench_inputs.hpp"
 #include "host_tools/cli/command.hpp"
 #include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/fieldsim/scenario_loader.hpp"
@@ -203,8 +204,8 @@ int run_log_size_bench(const std::vector<std::string>& args) {
       return args[++i];
     };
     if (a == "--model") model_path = value();
-    else if (a == "--runs") runs = std::max(1, parse_int(a, value()));
-    else if (a == "--wind") winds.push_back(parse_double(a, value()));
+    else if (a == "--runs") runs = parse_int_at_least(a, value(), 1);
+    else if (a == "--wind") winds.push_back(parse_wind_mps(a, value()));
     else if (a == "--raw-with") {
       const std::string& v = value();
       if (v == "state" || v == "both") placements.push_back(true);
@@ -221,12 +222,19 @@ int run_log_size_bench(const std::vector<std::string>& args) {
   if (winds.empty()) winds.push_back(-1.0);  // the scenario's own wind
   if (placements.empty()) placements.push_back(rvp::core::AdaptiveLoggerConfig{}.raw_sensors_with_state);
   const rvp::core::LoggerModel model = rvp::logfile::load_model_file(model_path);
+  // Every scenario read and checked against the model before the first flight, so a wrong one
+  // does not surface after minutes of rows.
+  std::vector<rvp::proto::Scenario> loaded;
+  for (const std::string& path : scenarios) {
+    loaded.push_back(rvp::fieldsim::load_scenario_file(path));
+    check_model_flies(model, model_path, loaded.back(), path);
+  }
   std::printf("%-24s %5s %-5s %7s %10s %10s %10s %9s %7s %7s %7s %8s\n", "scenario", "wind", "raw", "flown_s",
               "MB/h", "card_MB/h", "naive_MB/h", "reduction", "dist/s", "a>=.9", "tick_med", "tick_p99");
-  for (const std::string& path : scenarios) {
+  for (const rvp::proto::Scenario& scenario : loaded) {
     for (double w : winds) {
       for (const bool with_state : placements) {
-        rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(path);
+        rvp::proto::Scenario sc = scenario;
         if (w >= 0.0) sc.mutable_environment()->set_wind_speed_mps(w);
         std::vector<RunResult> rs;
         std::vector<double> red, med, p99;

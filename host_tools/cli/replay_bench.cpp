@@ -3,18 +3,17 @@
 // Every flight is flown in the field simulator with the vehicle's own on-board logger riding
 // along (replay::record_flight); the replay sees only the log, the ground truth is for scoring.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "host_tools/cli/bench_inputs.hpp"
 #include "host_tools/cli/command.hpp"
-#include "host_tools/fieldsim/scenario_loader.hpp"
-#include "host_tools/logfile/model_file.hpp"
+#include "host_tools/forensics/parallel_for.hpp"
+#include "host_tools/fieldsim/flight_runner.hpp"
 #include "host_tools/replay/recorded_flight.hpp"
 #include "host_tools/replay/replay_executor.hpp"
 #include "host_tools/replay/replayer.hpp"
@@ -28,9 +27,9 @@ using rvp::replay::ReplayPolicy;
 using rvp::replay::TraceError;
 
 struct BenchArgs {
-  std::string quad_model, rover_model, scenario_dir = "scenarios";
+  std::string quad_model, rover_model, scenario_dir = default_scenario_dir();
   std::vector<double> winds = {4.0, 9.0, 20.0};
-  unsigned threads = 0;
+  unsigned threads = 0;  // 0 = hardware concurrency (the default; --threads itself needs >= 1)
   int runs = 5;
   int sync_every = 1;  // 0 = no state synchronisation
 };
@@ -46,8 +45,8 @@ BenchArgs parse_bench_args(const std::vector<std::string>& args) {
     if (a == "--quad-model") b.quad_model = value();
     else if (a == "--rover-model") b.rover_model = value();
     else if (a == "--scenarios") b.scenario_dir = value();
-    else if (a == "--threads") b.threads = static_cast<unsigned>(parse_int(a, value()));
-    else if (a == "--runs") b.runs = std::max(1, parse_int(a, value()));
+    else if (a == "--threads") b.threads = static_cast<unsigned>(parse_int_at_least(a, value(), 1));
+    else if (a == "--runs") b.runs = parse_int_at_least(a, value(), 1);
     else if (a == "--sync-every") b.sync_every = parse_int(a, value());
     else if (a == "--winds") {
       b.winds.clear();
@@ -55,7 +54,7 @@ BenchArgs parse_bench_args(const std::vector<std::string>& args) {
       size_t p = 0;
       while (p <= s.size()) {
         const size_t q = std::min(s.find(',', p), s.size());
-        b.winds.push_back(parse_double("--winds", s.substr(p, q - p)));
+        b.winds.push_back(parse_wind_mps("--winds", s.substr(p, q - p)));
         p = q + 1;
       }
     } else throw UsageError{"unknown option '" + a + "'"};
@@ -82,11 +81,12 @@ void print_error(const char* label, const TraceError& e) {
 
 int replay_accuracy(const BenchArgs& b) {
   if (b.quad_model.empty() || b.rover_model.empty()) throw UsageError{"replay-accuracy needs --quad-model and --rover-model"};
-  const rvp::core::LoggerModel qm = rvp::logfile::load_model_file(b.quad_model);
-  const rvp::core::LoggerModel rm = rvp::logfile::load_model_file(b.rover_model);
+  const rvp::core::LoggerModel qm = load_model_for("--quad-model", b.quad_model, true);
+  const rvp::core::LoggerModel rm = load_model_for("--rover-model", b.rover_model, false);
   struct Row {
     std::string vehicle, mission;
     double wind;
+    rvp::proto::Scenario scenario;
     TraceError vanilla, baseline, baseline_corr, floor;
     TraceError vanilla_est, baseline_est;  // vs the full-rate on-board estimate (paper §V-B)
     bool ok = false;
@@ -94,45 +94,41 @@ int replay_accuracy(const BenchArgs& b) {
   std::vector<Row> rows;
   for (const char* v : {"quad", "rover"}) {
     for (const char* m : {"square", "star", "straight", "zigzag"}) {
-      for (double w : b.winds) rows.push_back(Row{v, m, w, {}, {}, {}, {}, {}, {}, false});
+      // Read here, before any flight, so a missing or wrong file stops the run at once.
+      const std::string name = std::string(v) + "_" + m + ".txtpb";
+      const rvp::proto::Scenario sc = load_builtin_scenario(b.scenario_dir, name, "--scenarios");
+      const bool quad = std::string(v) == "quad";
+      check_model_flies(quad ? qm : rm, quad ? b.quad_model : b.rover_model, sc, b.scenario_dir + "/" + name);
+      for (double w : b.winds) rows.push_back(Row{v, m, w, sc, {}, {}, {}, {}, {}, {}, false});
     }
   }
-  std::atomic<size_t> next{0};
-  auto work = [&]() {
-    for (size_t i = next.fetch_add(1); i < rows.size(); i = next.fetch_add(1)) {
-      Row& r = rows[i];
-      rvp::proto::Scenario sc =
-          rvp::fieldsim::load_scenario_file(b.scenario_dir + "/" + r.vehicle + "_" + r.mission + ".txtpb");
-      sc.mutable_environment()->set_wind_speed_mps(r.wind);  // SIM_WIND_SPD
-      if (!(std::fabs(sc.environment().wind_dir_deg()) > 0.0)) sc.mutable_environment()->set_wind_dir_deg(45.0);
-      const RecordedFlight f = rvp::replay::record_flight(sc, r.vehicle == "quad" ? qm : rm);
-      ReplayPolicy vanilla;
-      vanilla.state_sync = b.sync_every > 0;
-      vanilla.sync_every = std::max(1, b.sync_every);
-      ReplayPolicy baseline = vanilla;
-      baseline.disturbances = false;
-      const rvp::replay::ReplayOutcome o = rvp::replay::replay(f.input, vanilla);
-      r.vanilla = error_vs(o, f.truth);
-      r.vanilla_est = error_vs(o, f.estimate);
-      const rvp::replay::ReplayOutcome ob = rvp::replay::replay(f.input, baseline);
-      r.baseline = error_vs(ob, f.truth);
-      r.baseline_est = error_vs(ob, f.estimate);
-      // The baseline is a what-if (no disturbance): with recorded-state sync every record pulls
-      // it back onto the true path, hiding what the missing disturbance does between records.
-      ReplayPolicy baseline_corr = baseline;
-      baseline_corr.sync_source = rvp::replay::SyncSource::kCorrection;
-      r.baseline_corr = error_vs(rvp::replay::replay(f.input, baseline_corr), f.truth);
-      // The log's own error: its state records (the vehicle's estimate) against the truth.
-      r.floor = rvp::replay::trace_error(f.truth, f.input.states, o.trace.empty() ? 0 : 1000000,
-                                         o.trace.empty() ? 0 : o.trace.back().t_us);
-      r.ok = true;
-    }
-  };
-  unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : b.threads;
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  rvp::forensics::parallel_for(rows.size(), b.threads, [&](size_t i) {
+    Row& r = rows[i];
+    rvp::proto::Scenario sc = r.scenario;
+    sc.mutable_environment()->set_wind_speed_mps(r.wind);  // SIM_WIND_SPD
+    if (!(std::fabs(sc.environment().wind_dir_deg()) > 0.0)) sc.mutable_environment()->set_wind_dir_deg(45.0);
+    const RecordedFlight f = rvp::replay::record_flight(sc, r.vehicle == "quad" ? qm : rm);
+    ReplayPolicy vanilla;
+    vanilla.state_sync = b.sync_every > 0;
+    vanilla.sync_every = std::max(1, b.sync_every);
+    ReplayPolicy baseline = vanilla;
+    baseline.disturbances = false;
+    const rvp::replay::ReplayOutcome o = rvp::replay::replay(f.input, vanilla);
+    r.vanilla = error_vs(o, f.truth);
+    r.vanilla_est = error_vs(o, f.estimate);
+    const rvp::replay::ReplayOutcome ob = rvp::replay::replay(f.input, baseline);
+    r.baseline = error_vs(ob, f.truth);
+    r.baseline_est = error_vs(ob, f.estimate);
+    // The baseline is a what-if (no disturbance): with recorded-state sync every record pulls
+    // it back onto the true path, hiding what the missing disturbance does between records.
+    ReplayPolicy baseline_corr = baseline;
+    baseline_corr.sync_source = rvp::replay::SyncSource::kCorrection;
+    r.baseline_corr = error_vs(rvp::replay::replay(f.input, baseline_corr), f.truth);
+    // The log's own error: its state records (the vehicle's estimate) against the truth.
+    r.floor = rvp::replay::trace_error(f.truth, f.input.states, o.trace.empty() ? 0 : 1000000,
+                                       o.trace.empty() ? 0 : o.trace.back().t_us);
+    r.ok = true;
+  });
   std::printf("replay accuracy vs field-simulator ground truth (from arming to the end; pos m, att deg; %s)\n",
               b.sync_every > 0 ? ("state sync every " + std::to_string(b.sync_every) + " state record(s)").c_str()
                                : "no state sync");
@@ -163,8 +159,9 @@ int replay_accuracy(const BenchArgs& b) {
 // vs. the field simulator re-flying with the same subset disabled and the same seed.
 int replay_fidelity(const BenchArgs& b) {
   if (b.quad_model.empty()) throw UsageError{"replay-fidelity needs --quad-model"};
-  const rvp::core::LoggerModel qm = rvp::logfile::load_model_file(b.quad_model);
-  rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(b.scenario_dir + "/quad_square.txtpb");
+  const rvp::core::LoggerModel qm = load_model_for("--quad-model", b.quad_model, true);
+  rvp::proto::Scenario sc = load_builtin_scenario(b.scenario_dir, "quad_square.txtpb", "--scenarios");
+  check_model_flies(qm, b.quad_model, sc, b.scenario_dir + "/quad_square.txtpb");
   sc.set_name("fidelity_square");
   sc.mutable_environment()->set_wind_speed_mps(4.0);
   sc.mutable_environment()->set_wind_dir_deg(135.0);  // SE breeze, as the paper's field day
@@ -212,23 +209,15 @@ int replay_fidelity(const BenchArgs& b) {
     }
   }
   const std::vector<rvp::replay::ReplayOutcome> outs = rvp::replay::replay_all(rec.input, policies, {}, b.threads);
-  std::atomic<int> next{0};
-  auto work = [&]() {
-    for (int mask = next.fetch_add(1); mask < 8; mask = next.fetch_add(1)) {
-      rvp::fieldsim::FlyOptions opt;
-      for (int i = 0; i < 3; ++i) {
-        if ((mask >> i) & 1) opt.disabled_events.insert(sc.event_size() - 3 + i);
-      }
-      RecordedFlight f = rvp::replay::record_flight(sc, qm, opt);
-      refly[static_cast<size_t>(mask)] = std::move(f.truth);
-      refly_est[static_cast<size_t>(mask)] = std::move(f.estimate);
+  rvp::forensics::parallel_for(8, b.threads, [&](size_t mask) {
+    rvp::fieldsim::FlyOptions opt;
+    for (int i = 0; i < 3; ++i) {
+      if ((mask >> i) & 1) opt.disabled_events.insert(sc.event_size() - 3 + i);
     }
-  };
-  unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : b.threads;
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+    RecordedFlight f = rvp::replay::record_flight(sc, qm, opt);
+    refly[mask] = std::move(f.truth);
+    refly_est[mask] = std::move(f.estimate);
+  });
   std::printf("what-if fidelity (paper Fig. 11): square mission, updates A=WP_YAW_BEHAVIOR 0 @12 s, B=WPNAV_ACCEL 250 @10 s, C=LAND_SPEED 30 @20 s\n");
   std::printf("disabled | replay vs re-flight truth: mean_pos max_pos mean_att max_att | re-flight truth vs no update disabled: same |"
               " replay vs re-flight on-board estimate: same | re-flight estimate vs no update disabled: same\n");
@@ -262,8 +251,9 @@ double thread_cpu_now_s() {
 
 int replay_speed(const BenchArgs& b) {
   if (b.quad_model.empty()) throw UsageError{"replay-speed needs --quad-model"};
-  const rvp::core::LoggerModel qm = rvp::logfile::load_model_file(b.quad_model);
-  rvp::proto::Scenario sc = rvp::fieldsim::load_scenario_file(b.scenario_dir + "/quad_square.txtpb");
+  const rvp::core::LoggerModel qm = load_model_for("--quad-model", b.quad_model, true);
+  rvp::proto::Scenario sc = load_builtin_scenario(b.scenario_dir, "quad_square.txtpb", "--scenarios");
+  check_model_flies(qm, b.quad_model, sc, b.scenario_dir + "/quad_square.txtpb");
   sc.mutable_environment()->set_wind_speed_mps(9.0);
   const RecordedFlight rec = rvp::replay::record_flight(sc, qm);
   std::vector<double> ratios;
@@ -303,13 +293,22 @@ bool is_replay_benchmark(const std::string& name) {
 
 void replay_benchmark_help(std::ostream& out) {
   out << "  replay-accuracy --quad-model F --rover-model F [--winds 4,9,20] [--threads N] [--sync-every K|0]\n"
+         "              [--scenarios DIR]\n"
          "              quad and rover x square/star/straight/zigzag x wind: mean/max position and attitude\n"
          "              error of the vanilla replay vs the ground truth, and of the no-disturbance baseline\n"
-         "  replay-fidelity --quad-model F   square mission with three parameter updates: every subset\n"
-         "              disabled in replay vs the field simulator re-flying with that subset disabled\n"
-         "              (its ground truth, and its full-rate on-board estimate)\n"
-         "  replay-speed --quad-model F [--runs N]   single-core replay speed (quad 400 Hz) and the\n"
-         "              executor's 2-thread speed-up\n";
+         "  replay-fidelity --quad-model F [--threads N] [--scenarios DIR]   square mission with three\n"
+         "              parameter updates: every subset disabled in replay vs the field simulator\n"
+         "              re-flying with that subset disabled (its ground truth, and its full-rate estimate)\n"
+         "  replay-speed --quad-model F [--runs N] [--scenarios DIR]   single-core replay speed (quad\n"
+         "              400 Hz) and the executor's 2-thread speed-up\n"
+         "  options of the replay benchmarks:\n"
+         "    --quad-model F, --rover-model F   identified models (`rvplayer sysid`) of that vehicle\n"
+         "    --scenarios DIR   the directory holding {quad,rover}_{square,star,straight,zigzag}.txtpb\n"
+         "                      (default: " << default_scenario_dir() << ")\n"
+         "    --winds LIST      wind speeds in m/s, >= 0, comma-separated (default 4,9,20)\n"
+         "    --threads N       flights in parallel, N >= 1 (default: every core)\n"
+         "    --runs N          repetitions, N >= 1 (default 5)\n"
+         "    --sync-every K    state synchronisation every K state records, 0 for none (default 1)\n";
 }
 
 int run_replay_benchmark(const std::vector<std::string>& args) {

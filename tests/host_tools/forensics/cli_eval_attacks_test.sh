@@ -5,7 +5,12 @@
 # cases as true positives with no false positive or negative, for RVPlayer and with MAYDAY's
 # row present; a missing or empty suite directory must fail with exit status 1 and say why; an
 # unknown or missing benchmark name is a usage error naming every benchmark; log-size's
-# --oracle-state bound logs fewer samples than the estimate.
+# --oracle-state bound logs fewer samples than the estimate. The benchmarks' inputs: run from
+# another directory they find the built-in scenarios, and a missing scenario directory is an
+# error (exit 1) naming it and --scenarios, not an abort from a worker thread; a model of the
+# other vehicle is refused (exit 1) naming the file; --runs 0, --threads 0 and negative winds are
+# usage errors (exit 2). Cases that would fly long on the old code point --scenarios at a missing
+# directory, so they stay fast whichever check fires.
 # Registered in ctest as host_tools_eval_attacks_cli.
 # usage: cli_eval_attacks_test.sh RVPLAYER SCENARIO_DIR WORK_DIR
 set -eu
@@ -13,17 +18,18 @@ RVP=$1
 SC=$2
 WORK=$3
 rm -rf "$WORK"
-mkdir -p "$WORK/suite" "$WORK/empty"
+mkdir -p "$WORK/suite" "$WORK/empty" "$WORK/elsewhere" "$WORK/quad"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$RVP" fly "$SC/profile/profile_rover_steps.txtpb" --seed 1 --profile-trace --quiet --out "$WORK/steps1" >/dev/null
 "$RVP" fly "$SC/profile/profile_rover_turns.txtpb" --seed 2 --profile-trace --quiet --out "$WORK/turns2" >/dev/null
 "$RVP" sysid --vehicle rover "$WORK/steps1" "$WORK/turns2" --out "$WORK/rover.model" --quiet >/dev/null \
   || fail "sysid exited $?"
+sh "$(dirname "$0")/../importers/quick_model.sh" "$RVP" "$SC" quad "$WORK/quad" "$WORK/quad.model"
 cp "$SC/attacks/c01_rover_crash_check.txtpb" "$SC/attacks/p02_rover_zigzag_l1_period.txtpb" "$WORK/suite/"
 
-# The suite has no quad case, so the rover model stands in for the quad model (loaded, unused).
-"$RVP" eval attacks --suite "$WORK/suite" --quad-model "$WORK/rover.model" --rover-model "$WORK/rover.model" \
+# The suite has no quad case: the quad model is loaded (and checked to be a quad's), unused.
+"$RVP" eval attacks --suite "$WORK/suite" --quad-model "$WORK/quad.model" --rover-model "$WORK/rover.model" \
   > "$WORK/table.txt" 2>&1 || { cat "$WORK/table.txt"; fail "eval attacks exited $?"; }
 row() { awk -v k="$1" -v m="$2" '$1 == k && $2 == m { print $3, $4, $5, $6; exit }' "$WORK/table.txt"; }
 [ "$(row p RVPlayer)" = "1 1 0 0" ] || { cat "$WORK/table.txt"; fail "tampering row is '$(row p RVPlayer)', want 1 case, TP 1"; }
@@ -34,7 +40,7 @@ grep -q "^c  *SS  *X" "$WORK/table.txt" || fail "SS must say it cannot analyse d
 
 for bad in "$WORK/nonexistent" "$WORK/empty"; do
   set +e
-  "$RVP" eval attacks --suite "$bad" --quad-model "$WORK/rover.model" --rover-model "$WORK/rover.model" \
+  "$RVP" eval attacks --suite "$bad" --quad-model "$WORK/quad.model" --rover-model "$WORK/rover.model" \
     > "$WORK/err.txt" 2>&1
   rc=$?
   set -e
@@ -67,4 +73,56 @@ for args in "nosuch" ""; do
     grep -q "$b" "$WORK/err.txt" || fail "eval '$args': the message does not list $b: $(cat "$WORK/err.txt")"
   done
 done
+
+# expect RC PATTERN CMD...: CMD (run in $WORK/elsewhere, so nothing resolves against the source
+# tree by accident) exits RC and prints a line matching PATTERN (grep -E).
+expect() {
+  want=$1 pattern=$2
+  shift 2
+  set +e
+  (cd "$WORK/elsewhere" && "$@") > "$WORK/err.txt" 2>&1
+  rc=$?
+  set -e
+  [ "$rc" -eq "$want" ] || { cat "$WORK/err.txt"; fail "'$*': exit $rc, want $want"; }
+  grep -Eq -- "$pattern" "$WORK/err.txt" || fail "'$*': no line matches '$pattern': $(cat "$WORK/err.txt")"
+}
+Q=$WORK/quad.model
+RO=$WORK/rover.model
+NOSC=$WORK/nonexistent
+
+# The default scenario directory does not depend on the working directory.
+expect 0 "^replay-speed median" "$RVP" eval replay-speed --quad-model "$Q" --runs 1
+# A missing directory, or one without the scenario, is an error naming both and the option (with
+# two threads the old code aborted, the exception escaping a worker).
+expect 1 "scenario directory '$NOSC' not found \(--scenarios DIR" \
+  "$RVP" eval replay-accuracy --quad-model "$Q" --rover-model "$RO" --threads 2 --scenarios "$NOSC"
+expect 1 "scenario directory '$WORK/suite' holds no quad_square.txtpb \(--scenarios DIR" \
+  "$RVP" eval replay-accuracy --quad-model "$Q" --rover-model "$RO" --threads 2 --scenarios "$WORK/suite"
+expect 1 "scenario directory '$NOSC' not found" "$RVP" eval replay-fidelity --quad-model "$Q" --scenarios "$NOSC"
+
+# A model of the other vehicle is refused, naming the file, what it is and what was expected.
+expect 1 "--quad-model $RO is a rover model, expected a quad model" \
+  "$RVP" eval attacks --suite "$WORK/suite" --quad-model "$RO" --rover-model "$Q"
+expect 1 "--rover-model $Q is a quad model, expected a rover model" \
+  "$RVP" eval replay-accuracy --quad-model "$Q" --rover-model "$Q" --scenarios "$NOSC"
+expect 1 "--quad-model $RO is a rover model" "$RVP" eval replay-fidelity --quad-model "$RO" --scenarios "$NOSC"
+expect 1 "--quad-model $RO is a rover model" "$RVP" eval replay-speed --quad-model "$RO" --scenarios "$NOSC"
+expect 1 "$Q is a quad model, the scenario $SC/rover_straight.txtpb flies a rover" \
+  "$RVP" log size-bench --model "$Q" --runs 1 "$SC/rover_straight.txtpb"
+
+# Values with no meaning are usage errors that say what is expected.
+expect 2 "--runs: expected an integer >= 1, got '0'" "$RVP" eval sim-speed --runs 0
+expect 2 "--runs: expected an integer >= 1, got '0'" \
+  "$RVP" log size-bench --model "$RO" --runs 0 "$SC/rover_straight.txtpb"
+expect 2 "--runs: expected an integer >= 1, got '0'" \
+  "$RVP" eval log-size --model "$RO" --runs 0 "$SC/rover_straight.txtpb"
+expect 2 "--runs: expected an integer >= 1, got '0'" "$RVP" eval replay-speed --quad-model "$Q" --runs 0
+expect 2 "--wind: expected a wind speed >= 0 m/s, got '-4'" \
+  "$RVP" log size-bench --model "$RO" --runs 1 --wind -4 "$SC/rover_straight.txtpb"
+expect 2 "--threads: expected an integer >= 1, got '0'" \
+  "$RVP" eval replay-accuracy --quad-model "$Q" --rover-model "$RO" --threads 0 --scenarios "$NOSC"
+expect 2 "--winds: expected a wind speed >= 0 m/s, got '-4'" \
+  "$RVP" eval replay-accuracy --quad-model "$Q" --rover-model "$RO" --winds 4,-4 --scenarios "$NOSC"
+expect 2 "--threads: expected an integer >= 1, got '0'" \
+  "$RVP" diagnose "$WORK/none.rvlog" --model "$RO" --out "$WORK/diag" --threads 0
 echo "eval attacks CLI: ok"
