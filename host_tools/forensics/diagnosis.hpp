@@ -30,7 +30,9 @@
 //      height; compass vs gyro yaw and field, on a rover also vs GPS course); each curve at each
 //      smoothing is significant against its own noise, and the earliest onset wins (the spoofing
 //      began no later). Every sensor verified but the accident not reproduced -> "external
-//      disturbance, no spoofing".
+//      disturbance, no spoofing". No accident record at all (no accident.json) and no sensor
+//      failed: no verdict (kNoAccidentRecord) - nothing to verify from, nothing to reproduce.
+//      A clean-log verdict names the sensors it could not check.
 // Replays run through replay::replay_all (parallel, thread-count independent). Host only.
 #pragma once
 #include <cstdint>
