@@ -1,7 +1,8 @@
 // rvplayer import: another autopilot's own log -> our on-board log (host_tools/importers), so that
 // `rvplayer log`, `replay` and `diagnose` work on flights RVPlayer did not log itself.
-// One subcommand per log format (`rvplayer import FORMAT FILE --model MODEL --out DIR [--rover]`,
-// the same options for every format): a row of kFormats.
+// One subcommand per log format (`rvplayer import FORMAT FILE --model MODEL --out DIR [--rover]
+// [--ignore-log-vehicle]`, the same options for every format): a row of kFormats.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +12,7 @@
 
 #include "host_tools/cli/command.hpp"
 #include "host_tools/cli/import_px4.hpp"
+#include "host_tools/cli/import_vehicle_check.hpp"
 #include "host_tools/importers/ardupilot_import.hpp"
 #include "host_tools/logfile/model_file.hpp"
 
@@ -20,7 +22,7 @@ namespace {
 namespace imp = rvp::importers;
 
 void ardupilot_help(std::ostream& out) {
-  out << "usage: rvplayer import ardupilot FILE.bin --model MODEL --out DIR [--rover]\n\n"
+  out << "usage: rvplayer import ardupilot FILE.bin --model MODEL --out DIR [--rover] [--ignore-log-vehicle]\n\n"
          "Imports an ArduPilot DataFlash log (.bin, as ArduCopter / ArduRover write it to the SD card)\n"
          "and writes DIR/onboard.rvlog, the log our own vehicle would have written of that flight (the\n"
          "on-board logger run over it with MODEL, `rvplayer sysid` output), and DIR/import_report.txt.\n\n"
@@ -42,26 +44,39 @@ void ardupilot_help(std::ostream& out) {
          "                      (names our autopilot lacks are listed in the report, not dropped)\n"
          "  MODE       mode changes (ArduPilot's mode numbers are ours; modes we lack are warnings)\n"
          "  EV 10/11, ARM  arming;  CMD / MISE  mission items uploaded / started (item 0 = home)\n"
-         "  MSG / VER  the firmware string: ArduRover means a rover (--rover forces it)\n"
+         "  MSG / VER  the firmware string: ArduRover means a rover (--rover forces it). An import as\n"
+         "                      another vehicle than the firmware names (--rover on an ArduCopter log;\n"
+         "                      an ArduPlane, ArduSub, Blimp log) is refused, exit 1, naming both;\n"
+         "                      --ignore-log-vehicle imports it anyway (warned in the report)\n"
          "Not mapped, counted in the report: every other message (RCIN, CTUN, PIDx, BAT, XKF2..,\n"
          "other IMU/GPS instances, ...), other EV ids. The report lists the boot dump's names our\n"
          "autopilot lacks and how many values were set at the first tick.\n"
          "A damaged file (torn end, garbage between messages, unknown types) is read around the damage;\n"
-         "the report says how much was skipped and where.\n\n"
-         "exit status: 0 imported, 1 the file is not a usable DataFlash log or MODEL/DIR fails (the\n"
-         "message names file, offset and what was expected), 2 usage error\n\n"
+         "the report says how much was skipped and where. A TimeUS off its stream's timeline (a jump\n"
+         "of more than 20 of the stream's intervals, at least 0.5 s, that the stream comes back from;\n"
+         "or a lone sample that far before, after or between the rest) is a damaged time: that sample\n"
+         "is dropped and counted; a logging pause or a late start, which the stream goes on from, is\n"
+         "kept. Events more than 60 s outside the IMU samples are dropped as damaged too. A log whose\n"
+         "IMU samples still span more than 6 h (what a replay covers) is refused, saying so.\n\n"
+         "exit status: 0 imported, 1 the file is not a usable DataFlash log, it says it is another\n"
+         "vehicle than the import's, or MODEL/DIR fails (the message names file, offset and what was\n"
+         "expected), 2 usage error\n\n"
          "example:\n"
          "  rvplayer import ardupilot 00000042.BIN --model out/sysid/quad.model --out out/imp42\n"
          "  rvplayer log stats out/imp42/onboard.rvlog\n";
 }
 
 void import_help(std::ostream& out) {
-  out << "usage: rvplayer import FORMAT FILE --model MODEL --out DIR [options]\n\n"
+  out << "usage: rvplayer import FORMAT FILE --model MODEL --out DIR [--rover] [--ignore-log-vehicle]\n\n"
          "Imports another autopilot's own flight log into RVPlayer's on-board log format.\n"
          "formats:\n"
          "  ardupilot  ArduPilot DataFlash .bin (ArduCopter, ArduRover)\n"
          "  px4        PX4 ULog .ulg (multicopter; --rover for a rover)\n"
-         "`rvplayer import FORMAT --help` says what is taken from which message.\n\n";
+         "`rvplayer import FORMAT --help` says what is taken from which message.\n"
+         "options (every format):\n"
+         "  --rover               import as a rover (50 Hz ticks, throttle and steering)\n"
+         "  --ignore-log-vehicle  import even though the log says it is another vehicle than the\n"
+         "                        import's (otherwise exit 1, naming what the log says and what was asked)\n\n";
   ardupilot_help(out);
   out << "\n";
   import_px4_help(out);
@@ -70,6 +85,7 @@ void import_help(std::ostream& out) {
 struct Args {
   std::string file, model, out;
   bool rover = false;
+  bool ignore_log_vehicle = false;  // import even where the log says it is another vehicle
   bool help = false;
 };
 
@@ -85,6 +101,7 @@ Args parse_args(const std::vector<std::string>& args) {
     else if (o == "--model") a.model = value();
     else if (o == "--out") a.out = value();
     else if (o == "--rover") a.rover = true;
+    else if (o == kIgnoreLogVehicleFlag) a.ignore_log_vehicle = true;
     else if (!o.empty() && o[0] == '-') throw UsageError{"unknown option '" + o + "' for import " + args[0]};
     else if (a.file.empty()) a.file = o;
     else throw UsageError{"one log file only, got '" + a.file + "' and '" + o + "'"};
@@ -100,20 +117,19 @@ std::string summary(const imp::ArdupilotImport& r) {
   std::map<rvp::core::EventKind, int> n;
   for (const auto& e : r.flight.events) ++n[e.kind];
   const auto& t = r.flight.ticks;
-  const double s = static_cast<double>(t.back().frame.t_us - t.front().frame.t_us) * 1e-6;
+  // %.0f, not a cast to int: a span is 64-bit microseconds (the import refuses one over 6 h, but
+  // the text must not overflow whatever it is given).
+  char span[32];
+  std::snprintf(span, sizeof span, "%.0f", static_cast<double>(t.back().frame.t_us - t.front().frame.t_us) * 1e-6);
   using K = rvp::core::EventKind;
   return std::string(r.flight.vehicle == imp::ImportedVehicle::kRover ? "rover" : "quad") + ", " +
-         std::to_string(t.size()) + " ticks (" + std::to_string(static_cast<int>(s + 0.5)) + " s at " +
+         std::to_string(t.size()) + " ticks (" + span + " s at " +
          std::to_string(static_cast<int>(r.flight.loop_rate_hz)) + " Hz), " + std::to_string(r.flight.events.size()) +
          " events (" + std::to_string(n[K::kParamSet]) + " parameter sets, " + std::to_string(n[K::kModeChange]) +
          " mode changes, " + std::to_string(n[K::kArm]) + " arming, " +
          std::to_string(n[K::kMissionItem] + n[K::kMissionCurrent]) + " mission), " +
          std::to_string(r.flight.unmapped_params.size()) + " unmapped parameter sets, " +
          std::to_string(r.flight.warnings.size()) + " warnings";
-}
-
-bool vehicle_matches(const rvp::core::LoggerModel& m, imp::ImportedVehicle v) {
-  return (m.vehicle == rvp::core::pb::VehicleType::kRover) == (v == imp::ImportedVehicle::kRover);
 }
 
 int run_ardupilot(const Args& a) {
@@ -129,12 +145,14 @@ int run_ardupilot(const Args& a) {
     std::cerr << me << e.what() << "\nnothing written\n";
     return kExitFailure;
   }
-  if (!vehicle_matches(model, r.flight.vehicle)) {
-    std::cerr << me << a.model << " is a model for another vehicle than the log's ("
-              << (r.flight.vehicle == imp::ImportedVehicle::kRover ? "rover" : "quad")
-              << "; --rover imports as a rover)\nnothing written\n";
+  const std::string refused = import_vehicle_refusal(a.file, a.model, model, r.logged_vehicle, r.flight.vehicle, a.rover,
+                                                     a.ignore_log_vehicle);
+  if (!refused.empty()) {
+    std::cerr << me << refused << "\nnothing written\n";
     return kExitFailure;
   }
+  const std::string ignored = ignored_log_vehicle_warning(r.logged_vehicle, r.flight.vehicle);
+  if (!ignored.empty()) r.flight.warnings.insert(r.flight.warnings.begin(), ignored);
   try {
     std::filesystem::create_directories(a.out);
     imp::write_onboard_log(r.flight, model, a.out + "/onboard.rvlog");
@@ -152,7 +170,7 @@ int run_ardupilot(const Args& a) {
   return kExitOk;
 }
 
-int run_px4(const Args& a) { return import_px4_run(a.file, a.model, a.out, a.rover); }
+int run_px4(const Args& a) { return import_px4_run(a.file, a.model, a.out, a.rover, a.ignore_log_vehicle); }
 
 struct Format {
   const char* name;

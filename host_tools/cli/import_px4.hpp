@@ -8,6 +8,8 @@ namespace rvp::cli {
 
 void import_px4_help(std::ostream& out);
 // Exit status: kExitOk, or kExitFailure with the file, offset and expectation on stderr.
-int import_px4_run(const std::string& file, const std::string& model_path, const std::string& out_dir, bool rover);
+// ignore_log_vehicle: import even where the log says it is another vehicle (--ignore-log-vehicle).
+int import_px4_run(const std::string& file, const std::string& model_path, const std::string& out_dir, bool rover,
+                   bool ignore_log_vehicle);
 
 }  // namespace rvp::cli

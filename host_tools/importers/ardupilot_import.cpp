@@ -12,6 +12,7 @@
 #include "host_tools/importers/ardupilot_ticks.hpp"
 #include "host_tools/importers/import_text.hpp"
 #include "host_tools/importers/tick_grid.hpp"
+#include "host_tools/importers/timeline.hpp"
 
 namespace rvp::importers {
 
@@ -43,6 +44,24 @@ ImportedVehicle detect_vehicle(const ArdupilotStreams& s, const ArdupilotImportO
                                           : "firmware '" + s.firmware + "' is neither ArduCopter nor ArduRover: imported as a quad");
   }
   return ImportedVehicle::kQuad;
+}
+
+// ArduPilot builds one firmware per kind of vehicle and names it in the string it logs at boot.
+LoggedVehicle logged_vehicle_of(const std::string& firmware) {
+  struct Name {
+    const char* firmware;
+    LoggedKind kind;
+    const char* is;
+  };
+  static const Name kNames[] = {
+      {"ArduCopter", LoggedKind::kMulticopter, "a copter"}, {"ArduRover", LoggedKind::kRover, "a rover"},
+      {"APMrover2", LoggedKind::kRover, "a rover"},         {"ArduPlane", LoggedKind::kOther, "a plane"},
+      {"ArduSub", LoggedKind::kOther, "a submarine"},       {"Blimp", LoggedKind::kOther, "a blimp"},
+      {"AntennaTracker", LoggedKind::kOther, "an antenna tracker"}};
+  for (const Name& n : kNames) {
+    if (firmware.find(n.firmware) != std::string::npos) return {n.kind, n.is, "firmware '" + firmware + "'"};
+  }
+  return {};
 }
 
 LocalFrame choose_origin(const ArdupilotStreams& s, std::vector<std::string>& warnings) {
@@ -190,30 +209,79 @@ void stream_warnings(const ArdupilotStreams& s, const TickBuildStats& ts, std::v
   }
 }
 
-// Drops samples older than the one before them (a log restarted mid-file, a damaged TimeUS):
-// the resampling walks every stream forward in time.
+// After the timeline cut, a sample may still step back by less than a jump (written out of
+// order, or a low bit of its TimeUS damaged): the resampling walks every stream forward in time.
+// One that steps back from the sample kept before it is dropped; so is one that the next sample
+// steps back from while that next one goes on from the kept one - it is ahead of both neighbours,
+// and dropping it keeps the samples after it, which would all be "back in time" from it.
 template <typename T>
 uint64_t keep_monotonic(std::vector<T>& v) {
   const size_t before = v.size();
   size_t out = 0;
   for (size_t i = 0; i < v.size(); ++i) {
-    if (out == 0 || v[i].t_us >= v[out - 1].t_us) v[out++] = v[i];
+    const bool back = out > 0 && v[i].t_us < v[out - 1].t_us;
+    const bool ahead =
+        i + 1 < v.size() && v[i + 1].t_us < v[i].t_us && (out == 0 || v[i + 1].t_us >= v[out - 1].t_us);
+    if (!back && !ahead) v[out++] = v[i];
   }
   v.resize(out);
   return before - out;
 }
 
-void keep_streams_monotonic(ArdupilotStreams& s, std::vector<std::string>& w) {
-  const uint64_t dropped = keep_monotonic(s.imu) + keep_monotonic(s.gps) + keep_monotonic(s.baro_alt_m) +
-                           keep_monotonic(s.range_m) + keep_monotonic(s.mag_ga) + keep_monotonic(s.att_deg) +
-                           keep_monotonic(s.gpa_hacc) + keep_monotonic(s.kf) + keep_monotonic(s.pos) +
-                           keep_monotonic(s.rcou);
-  if (dropped > 0) w.push_back(std::to_string(dropped) + " sensor/estimate/output samples went back in time and were dropped");
+struct TimelineDrops {
+  uint64_t off_timeline = 0, out_of_order = 0;
+  std::string where;  // "IMU 1 (the first at TimeUS 281514.957 s), GPS 2 (...)"
+};
+
+// The samples off the stream's timeline (timeline.hpp: a damaged TimeUS) are dropped first, so
+// that one sample far ahead no longer makes every later one "go back in time".
+template <typename T>
+void keep_on_timeline(std::vector<T>& v, const char* name, TimelineDrops* d) {
+  const TimelineCut cut = cut_to_timeline(v.size(), [&](size_t i) { return v[i].t_us; });
+  if (cut.dropped > 0) {
+    d->off_timeline += cut.dropped;
+    d->where += std::string(d->where.empty() ? "" : ", ") + name + " " + std::to_string(cut.dropped) +
+                " (the first at TimeUS " + seconds_text(v[cut.first_dropped].t_us) + ")";
+    size_t out = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (cut.keep[i]) v[out++] = v[i];
+    }
+    v.resize(out);
+  }
+  d->out_of_order += keep_monotonic(v);
 }
 
-// The ticks cover the IMU's span less its gaps (tick_grid.hpp): that is what must fit.
-void check_span(const ArdupilotStreams& s, const std::string& name, double max_s) {
-  const std::string why = span_too_long(s.imu.size(), [&](size_t i) { return s.imu[i].t_us; }, max_s, "IMU", "TimeUS");
+void keep_streams_on_timeline(ArdupilotStreams& s, std::vector<std::string>& w) {
+  TimelineDrops d;
+  keep_on_timeline(s.imu, "IMU", &d);
+  keep_on_timeline(s.gps, "GPS", &d);
+  keep_on_timeline(s.baro_alt_m, "BARO", &d);
+  keep_on_timeline(s.range_m, "RFND", &d);
+  keep_on_timeline(s.mag_ga, "MAG", &d);
+  keep_on_timeline(s.att_deg, "ATT", &d);
+  keep_on_timeline(s.gpa_hacc, "GPA", &d);
+  keep_on_timeline(s.kf, s.kf_source.empty() ? "XKF1" : s.kf_source.c_str(), &d);
+  keep_on_timeline(s.pos, "POS", &d);
+  keep_on_timeline(s.rcou, "RCOU", &d);
+  if (d.off_timeline > 0) {
+    w.push_back(std::to_string(d.off_timeline) +
+                " sensor/estimate/output samples had a TimeUS off their stream's timeline (a jump away from the "
+                "samples around them, which go on without them: a damaged time) and were dropped: " + d.where);
+  }
+  if (d.out_of_order > 0) {
+    w.push_back(std::to_string(d.out_of_order) +
+                " sensor/estimate/output samples went back in time (or ahead of both neighbours) and were dropped");
+  }
+}
+
+// The ticks cover the IMU's span less its gaps (tick_grid.hpp): that is what must fit in memory;
+// and the whole span, gaps included, is what a replay of the import must cover.
+void check_span(const ArdupilotStreams& s, const std::string& name, const ArdupilotImportOptions& opt) {
+  std::string why =
+      span_too_long(s.imu.size(), [&](size_t i) { return s.imu[i].t_us; }, opt.max_duration_s, "IMU", "TimeUS");
+  if (why.empty()) {
+    why = timeline_span_too_long(s.imu.front().t_us, s.imu.back().t_us, opt.max_span_s, "IMU samples", "TimeUS");
+  }
   if (!why.empty()) throw std::runtime_error(name + ": " + why);
 }
 
@@ -232,14 +300,20 @@ ArdupilotImport import_ardupilot(const std::vector<uint8_t>& bytes, const std::s
   f.source = name;
   std::vector<std::string>& w = f.warnings;
   damage_warnings(imp.read, w);
-  keep_streams_monotonic(imp.streams, w);
-  check_span(s, name, opt.max_duration_s);
+  keep_streams_on_timeline(imp.streams, w);
+  check_span(s, name, opt);
   f.vehicle = detect_vehicle(s, opt, w);
+  imp.logged_vehicle = logged_vehicle_of(s.firmware);
   f.loop_rate_hz = f.vehicle == ImportedVehicle::kRover ? 50.0 : 400.0;
   const LocalFrame origin = choose_origin(s, w);
   const core::Vehicle table_vehicle = f.vehicle == ImportedVehicle::kRover ? core::Vehicle::kRover : core::Vehicle::kCopter;
   ArdupilotEvents ev = import_ardupilot_events(s, table_vehicle, origin);
   f.events = std::move(ev.events);
+  std::string off_event;
+  if (const size_t n = keep_events_near_ticks(&f.events, s.imu.front().t_us, s.imu.back().t_us, &off_event)) {
+    w.push_back(std::to_string(n) + " events timed more than " + std::to_string(kEventMarginUs / 1000000) +
+                " s outside the IMU samples (the first: " + off_event + ") were dropped as damaged");
+  }
   f.unmapped_params = std::move(ev.unmapped_params);
   imp.boot_params = std::move(ev.boot_params);
   imp.boot_unmapped = std::move(ev.boot_unmapped);

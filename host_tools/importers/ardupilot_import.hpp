@@ -22,7 +22,9 @@
 //               scaled by SERVOn_MIN/MAX to -1..1 (1100/1500/1900 with a warning if unset).
 //   events      ardupilot_events.hpp (PARM, MODE, EV/ARM, CMD/MISE)
 //   origin      ORGN Type 0 (the EKF origin), else the first GPS 3D fix (warned)
-//   vehicle     --rover, else the firmware string of MSG/VER ("ArduRover"/"APMrover2" = rover)
+//   vehicle     --rover, else the firmware string of MSG/VER ("ArduRover"/"APMrover2" = rover);
+//               ArdupilotImport::logged_vehicle says what that string names (the CLI refuses an
+//               import whose vehicle it contradicts)
 // Every message type read but not used is counted in ArdupilotImport::streams.unmapped.
 #pragma once
 #include <string>
@@ -33,6 +35,7 @@
 #include "host_tools/importers/ardupilot_streams.hpp"
 #include "host_tools/importers/dataflash_reader.hpp"
 #include "host_tools/importers/imported_flight.hpp"
+#include "host_tools/importers/logged_vehicle.hpp"
 #include "host_tools/importers/tick_grid.hpp"
 
 namespace rvp::importers {
@@ -42,6 +45,9 @@ struct ArdupilotImportOptions {
   // Longest IMU span imported (a tick is ~200 bytes: 6 h of a quad is ~1.7 GB); a longer one is an
   // error, usually a damaged TimeUS.
   double max_duration_s = kMaxImportedFlightS;
+  // Longest IMU span, gaps included, left after the damaged timestamps (timeline.hpp): the span a
+  // replay of the import covers (at most 6 h); a longer one is an error saying so.
+  double max_span_s = kMaxImportedFlightS;
 };
 
 struct ArdupilotImport {
@@ -52,11 +58,14 @@ struct ArdupilotImport {
   std::vector<std::string> boot_unmapped;                  // its names our ParamTable lacks
   size_t boot_set = 0;  // its values that differ from our defaults: kParamSet at the first tick
   std::vector<std::string> calibration;  // sensor-calibration PARMs, already in the logged readings
+  LoggedVehicle logged_vehicle;          // what the firmware string says the vehicle is
 };
 
-// Samples whose TimeUS goes back within their stream are dropped (counted in the warnings).
-// Throws dataflash::DataflashError for a file that is not DataFlash, std::runtime_error
-// ("FILE: ...") for one without what a flight needs (IMU samples) or spanning > max_duration_s.
+// Samples whose TimeUS is off their stream's timeline (timeline.hpp: a damaged time), then those
+// going back within their stream, are dropped; so are events more than a minute outside the IMU
+// samples (each counted in the warnings). Throws dataflash::DataflashError for a file that is not
+// DataFlash, std::runtime_error ("FILE: ...") for one without what a flight needs (IMU samples),
+// covering > max_duration_s or spanning > max_span_s.
 ArdupilotImport import_ardupilot(const std::vector<uint8_t>& bytes, const std::string& name,
                                  const ArdupilotImportOptions& opt);
 ArdupilotImport import_ardupilot_file(const std::string& path, const ArdupilotImportOptions& opt);

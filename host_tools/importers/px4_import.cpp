@@ -6,11 +6,14 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
+#include "host_tools/importers/import_text.hpp"
 #include "host_tools/importers/px4_events.hpp"
 #include "host_tools/importers/px4_geo_origin.hpp"
 #include "host_tools/importers/px4_series.hpp"
 #include "host_tools/importers/tick_grid.hpp"
+#include "host_tools/importers/timeline.hpp"
 
 namespace rvp::importers {
 namespace {
@@ -28,21 +31,38 @@ struct Streams {
   TopicSeries imu, gps, baro, mag, range, lpos, att, rates, motors, outputs, servos;
 };
 
+// The sensor, estimate and output streams, each cut to its timeline (timeline.hpp).
 Streams find_streams(const UlogFile& log) {
   Streams s;
-  s.imu = TopicSeries(log.topic("sensor_combined"));
+  s.imu = TopicSeries(log.topic("sensor_combined"), true);
   const UlogTopic* gps = log.topic("vehicle_gps_position");
-  s.gps = TopicSeries(gps != nullptr ? gps : log.topic("sensor_gps"));
-  s.baro = TopicSeries(log.topic("vehicle_air_data"));
-  s.mag = TopicSeries(log.topic("vehicle_magnetometer"));
-  s.range = TopicSeries(log.topic("distance_sensor"));
-  s.lpos = TopicSeries(log.topic("vehicle_local_position"));
-  s.att = TopicSeries(log.topic("vehicle_attitude"));
-  s.rates = TopicSeries(log.topic("vehicle_angular_velocity"));
-  s.motors = TopicSeries(log.topic("actuator_motors"));
-  s.outputs = TopicSeries(log.topic("actuator_outputs"));
-  s.servos = TopicSeries(log.topic("actuator_servos"));
+  s.gps = TopicSeries(gps != nullptr ? gps : log.topic("sensor_gps"), true);
+  s.baro = TopicSeries(log.topic("vehicle_air_data"), true);
+  s.mag = TopicSeries(log.topic("vehicle_magnetometer"), true);
+  s.range = TopicSeries(log.topic("distance_sensor"), true);
+  s.lpos = TopicSeries(log.topic("vehicle_local_position"), true);
+  s.att = TopicSeries(log.topic("vehicle_attitude"), true);
+  s.rates = TopicSeries(log.topic("vehicle_angular_velocity"), true);
+  s.motors = TopicSeries(log.topic("actuator_motors"), true);
+  s.outputs = TopicSeries(log.topic("actuator_outputs"), true);
+  s.servos = TopicSeries(log.topic("actuator_servos"), true);
   return s;
+}
+
+void warn_off_timeline(const Streams& s, ImportedFlight* f) {
+  size_t total = 0;
+  std::string where;
+  for (const TopicSeries* t : {&s.imu, &s.gps, &s.baro, &s.mag, &s.range, &s.lpos, &s.att, &s.rates, &s.motors,
+                               &s.outputs, &s.servos}) {
+    if (t->off_timeline() == 0) continue;
+    total += t->off_timeline();
+    where += (where.empty() ? "" : ", ") + t->name() + " " + std::to_string(t->off_timeline()) + " (the first at " +
+             seconds_text(t->first_off_timeline_us()) + ")";
+  }
+  if (total == 0) return;
+  f->warnings.push_back(std::to_string(total) +
+                        " samples had a timestamp off their topic's timeline (a jump away from the samples around "
+                        "them, which go on without them: a damaged time) and were dropped: " + where);
 }
 
 // GPS position columns: PX4 <= 1.13 int32 1e-7 deg / mm, >= 1.14 float64 deg / m.
@@ -428,6 +448,63 @@ void warn_reader_findings(const UlogFile& log, ImportedFlight* f) {
   }
 }
 
+// The value most of a column's samples hold (integers only; 0, PX4's "unknown", never), -1 if none:
+// one damaged sample must not outvote a flight's worth of them.
+long most_common(const TopicSeries& s, int col) {
+  if (col < 0) return -1;
+  std::map<long, size_t> n;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double v = s.at(i, col);
+    if (!(std::isfinite(v) && v >= 1.0 && v < 1e6)) continue;
+    const long k = std::lround(v);
+    if (std::fabs(v - static_cast<double>(k)) < 1e-6) ++n[k];
+  }
+  long best = -1;
+  size_t count = 0;
+  for (const auto& [v, c] : n) {
+    if (c > count) {
+      best = v;
+      count = c;
+    }
+  }
+  return best;
+}
+
+// MAVLink's MAV_TYPE (PX4's MAV_TYPE parameter, vehicle_status.system_type).
+LoggedVehicle from_mav_type(long t, const std::string& source) {
+  const std::string src = source + " " + std::to_string(t);
+  switch (t) {
+    case 2: return {LoggedKind::kMulticopter, "a quadrotor", src};
+    case 3: return {LoggedKind::kMulticopter, "a coaxial multicopter", src};
+    case 13: return {LoggedKind::kMulticopter, "a hexarotor", src};
+    case 14: return {LoggedKind::kMulticopter, "an octorotor", src};
+    case 15: return {LoggedKind::kMulticopter, "a tricopter", src};
+    case 29: return {LoggedKind::kMulticopter, "a dodecarotor", src};
+    case 10: return {LoggedKind::kRover, "a ground rover", src};
+    case 11: return {LoggedKind::kRover, "a surface boat (driven as a rover)", src};
+    case 1: return {LoggedKind::kOther, "a fixed-wing", src};
+    case 4: return {LoggedKind::kOther, "a helicopter", src};
+    case 7: return {LoggedKind::kOther, "an airship", src};
+    case 8: return {LoggedKind::kOther, "a balloon", src};
+    case 12: return {LoggedKind::kOther, "a submarine", src};
+    case 19: case 20: case 21: case 22: case 23: case 24: case 25: return {LoggedKind::kOther, "a VTOL", src};
+    default: return {};  // not a vehicle type we can tell (generic, a component, a newer number)
+  }
+}
+
+// PX4's airframe numbers are grouped by kind in its airframe reference; only the groups that are
+// all multicopters or all rovers are used (other groups mix kinds, e.g. airships among the planes).
+// PX4 SITL numbers its simulated airframes on its own (its 4xxx include rovers and planes), so a
+// simulator log is not judged by them.
+LoggedVehicle from_autostart(long id) {
+  const std::string src = "SYS_AUTOSTART " + std::to_string(id);
+  if ((id >= 4000 && id <= 12999) || (id >= 14000 && id <= 14999) || (id >= 24000 && id <= 24999)) {
+    return {LoggedKind::kMulticopter, "a multicopter", src + ", a multicopter airframe"};
+  }
+  if (id >= 50000 && id <= 59999) return {LoggedKind::kRover, "a rover", src + ", a rover airframe"};
+  return {};
+}
+
 }  // namespace
 
 const std::set<std::string>& px4_imported_topics() {
@@ -441,6 +518,43 @@ const std::set<std::string>& px4_imported_topics() {
   return topics;
 }
 
+// What the vehicle ran as (vehicle_status, written by PX4's commander), then what it was set up as
+// (MAV_TYPE, then the airframe number).
+LoggedVehicle px4_logged_vehicle(const UlogFile& log) {
+  const TopicSeries st(log.topic("vehicle_status"));
+  const int vtol = st.col("is_vtol");
+  if (vtol >= 0 && st.size() > 0) {
+    size_t n = 0;
+    for (size_t i = 0; i < st.size(); ++i) n += st.at(i, vtol) > 0.5 ? 1u : 0u;
+    if (2 * n > st.size()) return {LoggedKind::kOther, "a VTOL", "vehicle_status.is_vtol"};
+  }
+  switch (most_common(st, st.col("vehicle_type"))) {
+    case -1: break;
+    case 1: return {LoggedKind::kMulticopter, "a rotary-wing vehicle", "vehicle_status.vehicle_type 1"};
+    case 2: return {LoggedKind::kOther, "a fixed-wing", "vehicle_status.vehicle_type 2"};
+    case 3: return {LoggedKind::kRover, "a rover", "vehicle_status.vehicle_type 3"};
+    default: break;  // airship, spacecraft, ...: the numbers above 3 differ between PX4 versions
+  }
+  const long system_type = most_common(st, st.col("system_type"));
+  if (system_type > 0) {
+    const LoggedVehicle v = from_mav_type(system_type, "vehicle_status.system_type (MAV_TYPE)");
+    if (v.kind != LoggedKind::kUnknown) return v;
+  }
+  const auto param = [&log](const char* name) {
+    const auto it = log.initial_params.find(name);
+    const double v = it == log.initial_params.end() ? -1.0 : it->second;
+    return std::isfinite(v) && v >= 0.0 && v < 1e9 ? static_cast<long>(v) : -1L;
+  };
+  if (const long mav_type = param("MAV_TYPE"); mav_type > 0) {
+    const LoggedVehicle v = from_mav_type(mav_type, "parameter MAV_TYPE");
+    if (v.kind != LoggedKind::kUnknown) return v;
+  }
+  const auto hw = log.info.find("ver_hw");
+  const bool sitl = hw != log.info.end() && hw->second.find("SITL") != std::string::npos;
+  if (const long id = param("SYS_AUTOSTART"); id > 0 && !sitl) return from_autostart(id);
+  return {};
+}
+
 ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
   ImportedFlight f;
   f.source = log.path;
@@ -450,9 +564,15 @@ ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
   if (!s.imu.present()) {
     throw UlogError(log.path + ": no sensor_combined samples (expected the IMU topic every PX4 flight log has)");
   }
-  const std::string too_long =
+  // Covered time (what the ticks cost), then the whole span (what a replay covers), both after the
+  // damaged timestamps are left out.
+  std::string too_long =
       span_too_long(s.imu.size(), [&](size_t i) { return s.imu.t_us(i); }, opt.max_duration_s, "sensor_combined",
                     "timestamp");
+  if (too_long.empty()) {
+    too_long = timeline_span_too_long(s.imu.t_us(0), s.imu.t_us(s.imu.size() - 1), opt.max_span_s,
+                                      "sensor_combined samples", "timestamp");
+  }
   if (!too_long.empty()) throw UlogError(log.path + ": " + too_long);
   const GeoOrigin origin = find_origin(s);
   const uint64_t dt_us = static_cast<uint64_t>(1e6 / f.loop_rate_hz + 0.5);
@@ -461,12 +581,19 @@ ImportedFlight import_px4(const UlogFile& log, const Px4ImportOptions& opt) {
   f.warnings.push_back(std::string("local NED origin: ") + origin.source);
   warn_streams(s, opt.vehicle == ImportedVehicle::kQuad, builder.pwm_assumed(), f.loop_rate_hz, &f);
   warn_reader_findings(log, &f);
+  warn_off_timeline(s, &f);
   const Px4EventContext ctx{f.ticks.front().frame.t_us, origin};
   import_px4_params(log, ctx, &f);
   import_px4_status(log, &f);
   import_px4_mission(log, ctx, &f);
   std::stable_sort(f.events.begin(), f.events.end(),
                    [](const rvp::core::Event& a, const rvp::core::Event& b) { return a.t_us < b.t_us; });
+  std::string off_event;
+  if (const size_t n =
+          keep_events_near_ticks(&f.events, f.ticks.front().frame.t_us, f.ticks.back().frame.t_us, &off_event)) {
+    f.warnings.push_back(std::to_string(n) + " events timed more than " + std::to_string(kEventMarginUs / 1000000) +
+                         " s outside the sensor_combined samples (the first: " + off_event + ") were dropped as damaged");
+  }
   warn_unused_topics(log, s, &f);
   return f;
 }

@@ -4,14 +4,31 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host_tools/importers/timeline.hpp"
+
 namespace rvp::importers {
 
-TopicSeries::TopicSeries(const UlogTopic* topic) : topic_(topic) {
+TopicSeries::TopicSeries(const UlogTopic* topic, bool timeline) : topic_(topic) {
   if (topic == nullptr) return;
   name_ = topic->name;
   for (size_t i = 0; i < topic->samples.size(); ++i) {
     // A zero timestamp is an uninitialised uORB message, not a reading at boot.
     if (topic->samples[i].t_us != 0) order_.push_back(i);
+  }
+  if (timeline) {
+    // In file order, before sorting: a damaged time sorted among the others would no longer be a
+    // jump away from its neighbours and back.
+    const TimelineCut cut =
+        cut_to_timeline(order_.size(), [&](size_t k) { return topic->samples[order_[k]].t_us; });
+    if (cut.dropped > 0) {
+      off_timeline_ = cut.dropped;
+      first_off_timeline_us_ = topic->samples[order_[cut.first_dropped]].t_us;
+      size_t out = 0;
+      for (size_t k = 0; k < order_.size(); ++k) {
+        if (cut.keep[k]) order_[out++] = order_[k];
+      }
+      order_.resize(out);
+    }
   }
   std::stable_sort(order_.begin(), order_.end(),
                    [topic](size_t a, size_t b) { return topic->samples[a].t_us < topic->samples[b].t_us; });

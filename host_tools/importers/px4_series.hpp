@@ -1,6 +1,7 @@
 // TopicSeries: one logged PX4 topic instance as a time series for resampling: its samples in time
-// order (samples without a timestamp dropped), columns by name, and a forward-only cursor that
-// says which sample is the latest at a tick and whether it is new since the last tick. Host only.
+// order (samples without a timestamp dropped; for a sensor or estimate stream, those off the
+// topic's timeline too: timeline.hpp), columns by name, and a forward-only cursor that says which
+// sample is the latest at a tick and whether it is new since the last tick. Host only.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -14,7 +15,11 @@ namespace rvp::importers {
 class TopicSeries {
  public:
   TopicSeries() = default;
-  explicit TopicSeries(const UlogTopic* topic);
+  explicit TopicSeries(const UlogTopic* topic) : TopicSeries(topic, false) {}
+  // timeline: first drop the samples whose timestamp is off the topic's timeline (a damaged time,
+  // judged in file order: timeline.hpp). For streams logged at a rate; an event topic's samples
+  // come when something happens and have no rate to judge them by.
+  TopicSeries(const UlogTopic* topic, bool timeline);
 
   bool present() const { return topic_ != nullptr && !order_.empty(); }
   size_t size() const { return order_.size(); }
@@ -25,11 +30,16 @@ class TopicSeries {
   const std::string& name() const { return name_; }
   // Median sample rate (0 with fewer than 2 samples): the rate the log was written at.
   double median_rate_hz() const;
+  // Samples dropped as off the timeline, and the timestamp of the first of them (in file order).
+  size_t off_timeline() const { return off_timeline_; }
+  uint64_t first_off_timeline_us() const { return first_off_timeline_us_; }
 
  private:
   const UlogTopic* topic_ = nullptr;
   std::string name_;
   std::vector<size_t> order_;  // indices into topic_->samples, by time (stable)
+  size_t off_timeline_ = 0;
+  uint64_t first_off_timeline_us_ = 0;
 };
 
 // Zero-order hold over a TopicSeries at increasing tick times.

@@ -283,8 +283,13 @@ TEST(DataflashImport, GarbageMidFlightCostsOnlyTheDamagedStretch) {
   EXPECT_GT(f.rec.ticks.size() - imu_read, 0u);
 }
 
+const Flown& rover_flight() {
+  static const Flown f = fly_and_write("rover_square.txtpb", core::Vehicle::kRover);
+  return f;
+}
+
 TEST(DataflashImport, RoverFlightIsDetectedAndItsThrottleAndSteeringImported) {
-  const Flown f = fly_and_write("rover_square.txtpb", core::Vehicle::kRover);
+  const Flown& f = rover_flight();
   if (const char* keep = std::getenv("RVP_DATAFLASH_FIXTURE_DIR")) write_file(std::string(keep) + "/rover_square.bin", f.bin);
   const ArdupilotImport imp = import_ardupilot(f.bin, "rover_square.bin", {});
   ASSERT_EQ(imp.flight.vehicle, ImportedVehicle::kRover);
@@ -686,6 +691,153 @@ TEST(DataflashImport, RoverOptionOverridesTheFirmwareString) {
   EXPECT_EQ(imp.flight.ticks.size(), 51u);  // 1 s at 50 Hz
   const auto& ws = imp.flight.warnings;
   EXPECT_TRUE(std::any_of(ws.begin(), ws.end(), [](const std::string& s) { return s.find("ArduCopter") != std::string::npos; }));
+}
+
+bool has_warning(const ArdupilotImport& imp, const std::string& part) {
+  const auto& ws = imp.flight.warnings;
+  return std::any_of(ws.begin(), ws.end(), [&](const std::string& w) { return w.find(part) != std::string::npos; });
+}
+
+void write_imu(DataflashWriter& w, uint64_t t_us) {
+  w.write(ids::kImu, {t_us, 0, 0.0, 0.0, 0.0, 0.0, 0.0, -9.8, 0, 0, 25.0, 1, 1, 400, 400});
+}
+
+void write_gps(DataflashWriter& w, uint64_t t_us) {
+  w.write(ids::kGps, {t_us, 0, 3, 0, 0, 10, 0.8, rvp::test::kOriginLatDeg, rvp::test::kOriginLngDeg, 488.0, 0.0, 0.0,
+                      0.0, 0.0, 1});
+}
+
+// The reviewer's finding: one flipped bit (48) in one IMU TimeUS of rover_square.bin put that
+// sample 78 h ahead; every later sample then "went back in time" and was dropped (1999 of them)
+// and the log spanned 281475016 s, which `rvplayer replay` refuses. DataFlash has no checksum,
+// so a damaged time is read as any other: the sample off its stream's timeline is dropped and
+// counted, and the flight keeps every other sample and its own span. With
+// RVP_DATAFLASH_FIXTURE_DIR set, the damaged copy is left there as rover_square_flipped.bin (the
+// CLI test imports and replays it).
+TEST(DataflashImport, OneFlippedTimeBitCostsOneSampleNotTheRestOfTheFlight) {
+  const Flown& f = rover_flight();
+  std::vector<uint64_t> imu_at;
+  dataflash::read_dataflash(f.bin, "r.bin", [&](const dataflash::MessageView& m) {
+    if (m.name() == "IMU") imu_at.push_back(m.offset());
+  });
+  ASSERT_GT(imu_at.size(), 1000u);
+  std::vector<uint8_t> bin = f.bin;
+  bin[imu_at[imu_at.size() / 2] + 3 + 6] ^= 0x01;  // TimeUS (the first field, after the 3-byte header), bit 48
+  if (const char* keep = std::getenv("RVP_DATAFLASH_FIXTURE_DIR")) write_file(std::string(keep) + "/rover_square_flipped.bin", bin);
+  const ArdupilotImport imp = import_ardupilot(bin, "flipped.bin", {});
+  EXPECT_EQ(imp.streams.imu.size(), imu_at.size() - 1);
+  ASSERT_EQ(imp.flight.ticks.size(), f.rec.ticks.size());  // the grid goes on through the lost sample
+  EXPECT_EQ(imp.flight.ticks.back().frame.t_us, f.rec.ticks.back().frame.t_us);
+  EXPECT_TRUE(has_warning(imp, "1 sensor/estimate/output samples had a TimeUS off their stream's timeline"))
+      << ::testing::PrintToString(imp.flight.warnings);
+  EXPECT_TRUE(has_warning(imp, ": IMU 1 (the first at TimeUS 2814"));
+  EXPECT_FALSE(has_warning(imp, "back in time"));
+  EXPECT_FALSE(has_warning(imp, "IMU gap"));
+}
+
+// Damaged times wherever they fall: the first IMU sample, one mid-flight and the last one 2^48 us
+// late, a GPS fix 99 s early (its high bytes cleared), a MODE 78 h late; and an IMU sample 0.3 s
+// late, less than a jump (0.5 s): it is ahead of both neighbours and costs itself only, not the
+// 119 samples after it that the old rule dropped as "back in time" until time caught up.
+TEST(DataflashImport, DamagedTimesAreDroppedWhereverTheyFall) {
+  constexpr uint64_t kFlip = uint64_t{1} << 48;
+  constexpr uint64_t kT0 = 100000000;  // 100 s after boot
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  w.write(ids::kMsg, {uint64_t{0}, "ArduCopter V4.5.7"});
+  for (int k = 0; k <= 800; ++k) {  // 2 s at 400 Hz
+    const uint64_t t = kT0 + uint64_t(2500 * k);
+    write_imu(w, k == 0 || k == 400 || k == 800 ? t + kFlip : k == 600 ? t + 300000 : t);
+    if (k % 80 == 0) write_gps(w, k == 160 ? uint64_t{1000000} : t);  // 5 Hz
+    if (k == 200) w.write(ids::kMode, {t, 5, 5, 2});
+    if (k == 240) w.write(ids::kMode, {t + kFlip, 3, 3, 2});
+  }
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "d.bin", {});
+  ASSERT_EQ(imp.flight.ticks.size(), 799u);  // samples 1..799 on the 400 Hz grid
+  EXPECT_EQ(imp.flight.ticks.front().frame.t_us, kT0 + 2500);
+  EXPECT_EQ(imp.flight.ticks.back().frame.t_us, kT0 + 799 * 2500);
+  EXPECT_EQ(imp.streams.imu.size(), 797u);  // 801 less the 4 damaged
+  EXPECT_EQ(imp.streams.gps.size(), 10u);
+  EXPECT_TRUE(has_warning(imp, "4 sensor/estimate/output samples had a TimeUS off their stream's timeline"))
+      << ::testing::PrintToString(imp.flight.warnings);
+  EXPECT_TRUE(has_warning(imp, "IMU 3 (the first at TimeUS 281475076.711 s), GPS 1 (the first at TimeUS 1.000 s)"));
+  EXPECT_TRUE(has_warning(imp, "1 sensor/estimate/output samples went back in time (or ahead of both neighbours)"));
+  ASSERT_EQ(imp.flight.events.size(), 1u);
+  EXPECT_EQ(imp.flight.events[0].t_us, kT0 + 500000);
+  EXPECT_TRUE(has_warning(imp, "1 events timed more than 60 s outside the IMU samples (the first: mode change at 281475077.311 s"));
+}
+
+// What the rule must leave alone: a log starting 3 h after boot, a 30 s pause of the whole log,
+// a GPS silent for 40 s (200 of its intervals) in the middle of the IMU's second stretch, and a
+// fix alone before the log's first IMU sample (GPS is logged from boot, the IMU from arming).
+TEST(DataflashImport, PausesSilencesAndALateStartAreNoDamage) {
+  constexpr uint64_t kT0 = 3ull * 3600 * 1000000;
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  size_t fixes = 0;
+  for (uint64_t start : {kT0, uint64_t{kT0 + 31000000}}) {
+    for (uint64_t k = 0; k <= 40000; ++k) {  // 100 s at 400 Hz (but only 1 s of it before the pause)
+      const uint64_t t = start + 2500 * k;
+      if (start == kT0 && t > kT0 + 1000000) break;
+      write_imu(w, t);
+      const bool gps_silent = t > kT0 + 40000000 && t < kT0 + 80000000;
+      if (k % 80 == 0 && !gps_silent) {
+        write_gps(w, t);
+        ++fixes;
+      }
+    }
+  }
+  const ArdupilotImport imp = import_ardupilot(w.bytes(), "late.bin", {});
+  EXPECT_EQ(imp.streams.gps.size(), fixes);
+  EXPECT_EQ(imp.streams.imu.size(), 401u + 40001u);
+  ASSERT_EQ(imp.flight.ticks.size(), 401u + 40001u);
+  EXPECT_EQ(imp.flight.ticks.front().frame.t_us, kT0);
+  EXPECT_FALSE(has_warning(imp, "timeline")) << ::testing::PrintToString(imp.flight.warnings);
+  EXPECT_FALSE(has_warning(imp, "back in time"));
+  EXPECT_TRUE(has_warning(imp, "IMU gap of 30.000 s"));
+}
+
+// A log whose samples, once the damaged times are left out, still span more than a replay takes
+// (6 h, gaps included) is refused with its span; it was imported (its samples cover 2 s) and
+// only `rvplayer replay` said it could not run it.
+TEST(DataflashImport, ALogStillSpanningMoreThanAReplayTakesIsRefusedSayingSo) {
+  DataflashWriter w;
+  rvp::test::define_ardupilot_formats(w);
+  for (uint64_t start : {uint64_t{1000000}, uint64_t{1000000 + 7ull * 3600 * 1000000}}) {
+    for (uint64_t k = 0; k <= 400; ++k) write_imu(w, start + 2500 * k);
+  }
+  try {
+    (void)import_ardupilot(w.bytes(), "long.bin", {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("long.bin: the IMU samples span 25201.0 s (7.0 h) from TimeUS 1.000 s to 25202.000 s"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("more than the 21600 s (6.0 h) a replay covers"), std::string::npos) << m;
+  }
+}
+
+TEST(DataflashImport, TheFirmwareStringSaysWhatTheVehicleIs) {
+  const auto logged = [](const char* firmware) {
+    DataflashWriter w;
+    rvp::test::define_ardupilot_formats(w);
+    if (firmware != nullptr) w.write(ids::kMsg, {uint64_t{0}, firmware});
+    write_imu(w, 1000000);
+    write_imu(w, 1002500);
+    return import_ardupilot(w.bytes(), "v.bin", {}).logged_vehicle;
+  };
+  EXPECT_EQ(logged("ArduCopter V4.5.7 (abc)").kind, LoggedKind::kMulticopter);
+  EXPECT_EQ(logged("ArduCopter V4.5.7 (abc)").source, "firmware 'ArduCopter V4.5.7 (abc)'");
+  EXPECT_EQ(logged("ArduRover V4.5.1").kind, LoggedKind::kRover);
+  EXPECT_EQ(logged("APMrover2 V3.4.2").kind, LoggedKind::kRover);
+  EXPECT_EQ(logged("ArduPlane V4.5.0").kind, LoggedKind::kOther);
+  EXPECT_EQ(logged(nullptr).kind, LoggedKind::kUnknown);
+  EXPECT_EQ(logged_vehicle_conflict(logged("ArduCopter V4.5.7"), ImportedVehicle::kRover),
+            "the log says it is a copter (firmware 'ArduCopter V4.5.7'), not a rover");
+  EXPECT_EQ(logged_vehicle_conflict(logged("ArduCopter V4.5.7"), ImportedVehicle::kQuad), "");
+  EXPECT_EQ(logged_vehicle_conflict(logged("ArduPlane V4.5.0"), ImportedVehicle::kQuad),
+            "the log says it is a plane (firmware 'ArduPlane V4.5.0'), not a quad");
+  EXPECT_EQ(logged_vehicle_conflict(logged(nullptr), ImportedVehicle::kRover), "");
 }
 
 }  // namespace

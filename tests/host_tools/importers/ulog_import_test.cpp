@@ -21,6 +21,7 @@
 #include "host_tools/importers/imported_flight.hpp"
 #include "host_tools/importers/px4_import.hpp"
 #include "host_tools/importers/px4_param_map.hpp"
+#include "host_tools/importers/timeline.hpp"
 #include "host_tools/importers/ulog_reader.hpp"
 #include "host_tools/logfile/log_file.hpp"
 #include "tests/core/logger/model_trajectory.hpp"
@@ -216,6 +217,50 @@ TEST(Px4Import, ACorruptMessageMidFlightCostsOnlyTheStretchToTheNextSync) {
   }
   EXPECT_EQ(last.frame.imu.accel_body_mps2[2], cal.corrected_accel_mps2(orig.back().frame.imu, 2));
   EXPECT_EQ(of_kinds(f.events, {EventKind::kArm}).size(), 2u);
+}
+
+// The reviewer's finding: 300 random byte changes in quad_square.ulg made a few timestamps
+// hours to centuries late; sorted into place they stretched the import to 1.8e13 s (and its
+// summary's seconds overflowed an int). ULog has no checksum: a sample off its topic's timeline
+// is damage, dropped and counted, and so is an event timed far outside the sensor samples. The
+// damage here: one sensor_combined sample 2^40 us late mid-flight, two adjacent ones 2^44 us late
+// (a bit stuck over two messages), the last one 2^62 us late, and a vehicle_status 2^40 us late.
+// With RVP_ULOG_SEED_DIR set, the damaged copy is left there as quad_square_damaged.ulg (the CLI
+// test imports and replays it).
+TEST(Px4Import, DamagedTimestampsCostTheirSamplesNotTheFlightsSpan) {
+  std::vector<uint8_t> bytes = test::flight_to_ulog(square_flight());
+  std::vector<size_t> imu, status;
+  for (size_t p : message_offsets(bytes)) {
+    if (bytes[p + 2] != 'D') continue;
+    const unsigned id = bytes[p + 3] + 256u * bytes[p + 4];
+    if (id == FlightUlogWriter::kImu) imu.push_back(p);
+    if (id == FlightUlogWriter::kStatus) status.push_back(p);
+  }
+  ASSERT_GT(imu.size(), 3000u);
+  ASSERT_GT(status.size(), 2u);
+  const auto timestamp_byte = [&](size_t msg, int k) -> uint8_t& { return bytes[msg + 5 + static_cast<size_t>(k)]; };
+  timestamp_byte(imu[1000], 5) ^= 0x01;  // + 2^40 us
+  timestamp_byte(imu[2000], 5) ^= 0x10;  // + 2^44 us, twice
+  timestamp_byte(imu[2001], 5) ^= 0x10;
+  timestamp_byte(imu.back(), 7) ^= 0x40;  // + 2^62 us
+  timestamp_byte(status[1], 5) ^= 0x01;
+  if (const char* dir = std::getenv("RVP_ULOG_SEED_DIR")) {
+    std::ofstream(std::string(dir) + "/quad_square_damaged.ulg", std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }
+  const ImportedFlight f = import_px4(parse_ulog(bytes, "damaged.ulg"), Px4ImportOptions{});
+  const ImportedFlight& whole = imported_square();
+  ASSERT_EQ(f.ticks.size(), whole.ticks.size() - 1);  // the grid goes on through the lost samples
+  EXPECT_EQ(f.ticks.front().frame.t_us, whole.ticks.front().frame.t_us);
+  EXPECT_EQ(f.ticks.back().frame.t_us, whole.ticks[whole.ticks.size() - 2].frame.t_us);
+  EXPECT_TRUE(has_warning(f, "4 samples had a timestamp off their topic's timeline")) << ::testing::PrintToString(f.warnings);
+  EXPECT_TRUE(has_warning(f, ": sensor_combined 4 (the first at 1099519.128 s)"));
+  EXPECT_FALSE(has_warning(f, "sensor_combined gap"));
+  EXPECT_TRUE(has_warning(f, "events timed more than 60 s outside the sensor_combined samples (the first: "));
+  for (const Event& e : f.events) {
+    EXPECT_GE(e.t_us + kEventMarginUs, f.ticks.front().frame.t_us);
+    EXPECT_LE(e.t_us, f.ticks.back().frame.t_us + kEventMarginUs);
+  }
 }
 
 TEST(Px4Import, TheOnboardLogOfAnImportedFlightDecodesWithItsEvents) {
@@ -583,6 +628,83 @@ TEST(Px4Import, ALogWithoutImuIsRefused) {
   } catch (const UlogError& e) {
     EXPECT_NE(std::string(e.what()).find("noimu.ulg: no sensor_combined"), std::string::npos) << e.what();
   }
+}
+
+// Once the damaged timestamps are left out, a log that still spans more than a replay takes
+// (6 h with its gaps; its samples cover 0.2 s) is refused with its span; it was imported.
+TEST(Px4Import, ALogStillSpanningMoreThanAReplayTakesIsRefusedSayingSo) {
+  UlogWriter w = imu_log();
+  w.add_logged(0, 0, "sensor_combined");
+  for (const uint64_t t0 : {uint64_t{1000000}, uint64_t{1000000 + 7ull * 3600 * 1000000}}) {
+    for (uint64_t i = 0; i < 40; ++i) w.data(0, UlogPayload().u64(t0 + 2500 * i).f32(0).f32(0).f32(0).f32(0).f32(0).f32(-9.81f));
+  }
+  try {
+    (void)import_px4(parse_ulog(w.bytes, "long.ulg"), {});
+    FAIL() << "no error";
+  } catch (const UlogError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("long.ulg: the sensor_combined samples span 25200.1 s (7.0 h) from timestamp 1.000 s to"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("more than the 21600 s (6.0 h) a replay covers"), std::string::npos) << m;
+  }
+}
+
+// What a PX4 log says its vehicle is: what the commander ran it as (vehicle_status, the value
+// most samples hold: one damaged sample does not outvote them), else MAV_TYPE, else the airframe
+// number's group, never a SITL airframe number (gz_r1_rover is 4009 there).
+TEST(Px4Import, TheLogsOwnVehicleTypeIsReadFromStatusMavTypeOrAirframe) {
+  struct Given {
+    int autostart = -1, mav_type = -1;
+    bool sitl = false;
+    std::vector<int> vehicle_type;  // vehicle_status samples
+    std::vector<int> is_vtol;
+  };
+  const auto logged = [](const Given& g) {
+    UlogWriter w;
+    w.flag_bits();
+    if (g.sitl) w.info("char[8] ver_hw", "PX4_SITL");
+    w.format("vehicle_status:uint64_t timestamp;uint8_t nav_state;uint8_t arming_state;uint8_t vehicle_type;"
+             "bool is_vtol;uint8_t system_type;");
+    if (g.autostart >= 0) w.param_int("SYS_AUTOSTART", g.autostart);
+    if (g.mav_type >= 0) w.param_int("MAV_TYPE", g.mav_type);
+    w.add_logged(0, 0, "vehicle_status");
+    for (size_t i = 0; i < g.vehicle_type.size(); ++i) {
+      const int vtol = i < g.is_vtol.size() ? g.is_vtol[i] : 0;
+      w.data(0, UlogPayload().u64(1000000 + 500000 * i).u8(4).u8(1).u8(static_cast<uint8_t>(g.vehicle_type[i]))
+                    .u8(static_cast<uint8_t>(vtol)).u8(0));
+    }
+    return px4_logged_vehicle(parse_ulog(w.bytes, "v.ulg"));
+  };
+  Given quad;
+  quad.autostart = 4001;
+  EXPECT_EQ(logged(quad).kind, LoggedKind::kMulticopter);
+  EXPECT_EQ(logged_vehicle_conflict(logged(quad), ImportedVehicle::kRover),
+            "the log says it is a multicopter (SYS_AUTOSTART 4001, a multicopter airframe), not a rover");
+  EXPECT_EQ(logged_vehicle_conflict(logged(quad), ImportedVehicle::kQuad), "");
+  Given rover;
+  rover.autostart = 50000;
+  EXPECT_EQ(logged(rover).kind, LoggedKind::kRover);
+  Given sitl;
+  sitl.autostart = 4009;
+  sitl.sitl = true;
+  EXPECT_EQ(logged(sitl).kind, LoggedKind::kUnknown);
+  Given plane_number;
+  plane_number.autostart = 2100;  // the 2xxx group holds airships too: not judged
+  EXPECT_EQ(logged(plane_number).kind, LoggedKind::kUnknown);
+  Given plane = quad;
+  plane.mav_type = 1;  // MAV_TYPE outranks the airframe number
+  EXPECT_EQ(logged(plane).kind, LoggedKind::kOther);
+  EXPECT_EQ(logged(plane).source, "parameter MAV_TYPE 1");
+  Given status = quad;
+  status.mav_type = 2;
+  status.vehicle_type = {3, 3, 1, 3};  // what it ran as outranks both; one damaged sample outvoted
+  EXPECT_EQ(logged(status).kind, LoggedKind::kRover);
+  EXPECT_EQ(logged(status).source, "vehicle_status.vehicle_type 3");
+  Given vtol = status;
+  vtol.vehicle_type = {1, 1, 2, 1};
+  vtol.is_vtol = {1, 1, 1, 1};
+  EXPECT_EQ(logged(vtol).is, "a VTOL");
+  EXPECT_EQ(logged(Given{}).kind, LoggedKind::kUnknown);
 }
 
 }  // namespace
