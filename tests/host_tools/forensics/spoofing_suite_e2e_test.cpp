@@ -151,5 +151,21 @@ TEST(SpoofingSuite, RoverArmedFacingEastWithTamperingIsNotSpoofing) {
   EXPECT_EQ(d.replays, 1 + d.validation.replays + d.search.replays + (d.best_whatif ? 1 : 0));
 }
 
+// An accident recorded at t = 0 is a reference like any other: the span compared with it ends
+// there (less the guard), so no onset can be placed after it. (The span ran to the log's end
+// while the accident still served as the reference: s01's GPS was timed at 18.25 s, after an
+// accident at 0.)
+TEST(SpoofingSuite, AnAccidentAtTimeZeroBoundsTheComparedSpan) {
+  const rvp::proto::Scenario sc = test::attack_case("s01_quad_gradual_gps", 35.0);
+  rvp::replay::RecordedFlight f = rvp::replay::record_flight(sc, model_for(sc.vehicle()));
+  ASSERT_TRUE(f.result.accident.happened);
+  f.input.accident.recorded_t_s = 0.0;
+  const Diagnosis d = diagnose(f.input);
+  for (const SpoofedSensor& s : d.spoofed) {
+    EXPECT_FALSE(s.start_s.has_value() && *s.start_s > 0.0)
+        << sensor_name(s.sensor) << " timed at " << *s.start_s << " s, after the accident at 0: " << d.verdict;
+  }
+}
+
 }  // namespace
 }  // namespace rvp::forensics
