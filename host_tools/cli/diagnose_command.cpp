@@ -69,19 +69,18 @@ int diagnose_run(const std::vector<std::string>& args) {
   if (log_path.empty()) throw UsageError{"missing LOG (an onboard.rvlog)"};
   if (model_path.empty()) throw UsageError{"missing --model FILE"};
   if (out_dir.empty()) throw UsageError{"missing --out DIR"};
+  const LogInputPaths paths{log_path, model_path, scenario_path, accident_path, load};
   rvp::replay::ReplayInput in;
   try {
-    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path, load}, std::cerr);
+    in = load_log_replay_input(paths, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "rvplayer diagnose: " << e.what() << "\n";
     return kExitFailure;
   }
   // Without the site's map the replay cannot meet the obstacle, and the search would blame the
   // wind for a crash it never saw.
-  const std::string& kind = in.accident.recorded_kind;
-  if (scenario_path.empty() && in.accident.recorded_happened.value_or(false) &&
-      (kind == "crash:obstacle" || kind == "collision")) {
-    std::cerr << "rvplayer diagnose: the recorded accident is a " << kind
+  if (lacks_site_map(paths, in)) {
+    std::cerr << "rvplayer diagnose: the recorded accident is a " << in.accident.recorded_kind
               << ": give --scenario FILE, the scenario with the site's obstacle map\n";
     return kExitFailure;
   }

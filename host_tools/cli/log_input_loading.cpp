@@ -62,15 +62,13 @@ rvp::replay::ReplayInput load_log_replay_input(const LogInputPaths& paths, std::
                                   " is a " + vehicle + " log");
     }
   }
-  // Obstacles are the scenario's map of the site: without it a crash into one cannot happen in
-  // the replay, and the log reads as if the vehicle had flown on unharmed.
-  const std::string& kind = in.accident.recorded_kind;
-  if (paths.scenario.empty() && in.accident.recorded_happened.value_or(false) &&
-      (kind == "crash:obstacle" || kind == "collision")) {
-    note << "warning: the recorded accident is a " << kind << " but no --scenario gives the site's obstacle map: "
-         << "the replay cannot reproduce it\n";
-  }
   return in;
+}
+
+bool lacks_site_map(const LogInputPaths& paths, const rvp::replay::ReplayInput& in) {
+  const std::string& kind = in.accident.recorded_kind;
+  return paths.scenario.empty() && in.accident.recorded_happened.value_or(false) &&
+         (kind == "crash:obstacle" || kind == "collision");
 }
 
 }  // namespace rvp::cli

@@ -20,6 +20,11 @@ struct LogInputPaths {
 // pick another (nothing otherwise).
 rvp::replay::ReplayInput load_log_replay_input(const LogInputPaths& paths, std::ostream& note);
 
+// The recorded accident is a crash into an obstacle (or a person) and no scenario gives the
+// site's map of them: the replay cannot meet the obstacle, and the log reads as if the vehicle
+// had gone on unharmed. replay warns, diagnose refuses.
+bool lacks_site_map(const LogInputPaths& paths, const rvp::replay::ReplayInput& in);
+
 // "--boot ID": the power-up to read (rvplayer log / replay / diagnose). Throws UsageError.
 rvp::logfile::LoadOptions parse_boot_option(const std::string& option, const std::string& value);
 

@@ -125,12 +125,17 @@ int replay_run(const std::vector<std::string>& args) {
   if (model_path.empty()) throw UsageError{"missing --model FILE"};
   if (out_dir.empty() && !list) throw UsageError{"missing --out DIR"};
 
+  const LogInputPaths paths{log_path, model_path, scenario_path, accident_path, load};
   rvp::replay::ReplayInput in;
   try {
-    in = load_log_replay_input({log_path, model_path, scenario_path, accident_path, load}, std::cerr);
+    in = load_log_replay_input(paths, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "rvplayer replay: " << e.what() << "\nnothing written\n";
     return kExitFailure;
+  }
+  if (lacks_site_map(paths, in)) {
+    std::cerr << "warning: the recorded accident is a " << in.accident.recorded_kind
+              << " but no --scenario gives the site's obstacle map: the replay cannot reproduce it\n";
   }
   if (list) {
     for (size_t i = 0; i < in.events.size(); ++i) std::cout << i << "  " << rvp::replay::describe(in.events[i]) << "\n";

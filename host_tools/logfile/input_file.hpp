@@ -13,10 +13,9 @@
 
 namespace rvp::logfile {
 
-// True and the whole file in *bytes (a std::string or std::vector<uint8_t>: a card image is read
-// once, not copied), or false and *error = "PATH: why (expected a WHAT)".
-template <class Bytes>
-bool read_input_file(const std::string& path, const std::string& what, Bytes* bytes, std::string* error) {
+// True if `path` names a file that exists and is no directory; else false and *error =
+// "PATH: why (expected WHAT)". For readers that open the file themselves.
+inline bool check_input_file(const std::string& path, const std::string& what, std::string* error) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -28,6 +27,15 @@ bool read_input_file(const std::string& path, const std::string& what, Bytes* by
     *error = path + ": is a directory, expected " + what;
     return false;
   }
+  return true;
+}
+
+// True and the whole file in *bytes (a std::string or std::vector<uint8_t>: a card image is read
+// once, not copied), or false and *error = "PATH: why (expected a WHAT)".
+template <class Bytes>
+bool read_input_file(const std::string& path, const std::string& what, Bytes* bytes, std::string* error) {
+  namespace fs = std::filesystem;
+  if (!check_input_file(path, what, error)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     *error = path + ": cannot open " + what + " (permissions?)";

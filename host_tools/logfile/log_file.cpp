@@ -1,11 +1,9 @@
 #include "host_tools/logfile/log_file.hpp"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "host_tools/logfile/file_image_device.hpp"
+#include "host_tools/logfile/input_file.hpp"
 #include "host_tools/logfile/memory_block_device.hpp"
 #include "storage/log_reader.hpp"
 
@@ -129,12 +127,7 @@ LogFile decode_log_image(const std::vector<uint8_t>& image, const std::string& n
 
 LogFile load_log(const std::string& path, const LoadOptions& opt) {
   std::string error;
-  if (std::filesystem::is_directory(path)) {
-    throw LogFileError(path + ": is a directory, expected an on-board log (onboard.rvlog or a card image)");
-  }
-  if (!std::filesystem::exists(path)) {
-    throw LogFileError(path + ": no such file (expected an on-board log (onboard.rvlog or a card image))");
-  }
+  if (!check_input_file(path, "an on-board log (onboard.rvlog or a card image)", &error)) throw LogFileError(error);
   // Read as the reader asks, not loaded: a card image can be the whole card (FileImageDevice).
   FileImageDevice dev;
   if (!dev.open(path, &error)) throw LogFileError(error);
